@@ -1,0 +1,240 @@
+#include "abstraction/mdp_json.h"
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "common/atomic_file.h"
+#include "common/input_error.h"
+
+namespace tradeoff {
+namespace {
+
+using nlohmann::ordered_json;
+
+const char* kind_name(StateKind k) {
+  switch (k) {
+    case StateKind::decision: return "decision";
+    case StateKind::coll: return "coll";
+    case StateKind::targ: return "targ";
+    case StateKind::free: return "free";
+  }
+  return "?";
+}
+
+// Doubles are written with 17 significant digits so that reading them back is exact.
+ordered_json choice_json(const Choice& c, bool triangular) {
+  ordered_json j;
+  j["action"] = action_name(c.action);
+  j["energy_j"] = c.energy_j;
+  j["energy_loc_j"] = c.energy_loc_j;
+  j["duration_s"] = c.duration_s;
+  ordered_json tr = ordered_json::array();
+  for (const Transition& t : c.transitions) {
+    if (triangular)
+      tr.push_back({t.target, t.count});
+    else
+      tr.push_back({t.target, t.probability});
+  }
+  j["transitions"] = std::move(tr);
+  return j;
+}
+
+struct Reader {
+  const std::string& source;
+
+  [[noreturn]] void fail(const std::string& field, const std::string& problem) const {
+    throw InputError(source, 0, field, problem);
+  }
+  const ordered_json& get(const ordered_json& obj, const char* key, const std::string& path) const {
+    if (!obj.is_object()) fail(path, "expected an object");
+    auto it = obj.find(key);
+    if (it == obj.end()) fail(path + "." + key, "missing");
+    return *it;
+  }
+  double number(const ordered_json& v, const std::string& path) const {
+    if (!v.is_number()) fail(path, "expected a number");
+    double d = v.get<double>();
+    if (!std::isfinite(d)) fail(path, "expected a finite number");
+    return d;
+  }
+  std::uint64_t unsigned_int(const ordered_json& v, const std::string& path) const {
+    if (!v.is_number_unsigned()) fail(path, "expected a non-negative integer");
+    return v.get<std::uint64_t>();
+  }
+  std::int64_t integer(const ordered_json& v, const std::string& path) const {
+    if (!v.is_number_integer()) fail(path, "expected an integer");
+    return v.get<std::int64_t>();
+  }
+  std::string string(const ordered_json& v, const std::string& path) const {
+    if (!v.is_string()) fail(path, "expected a string");
+    return v.get<std::string>();
+  }
+};
+
+}  // namespace
+
+void write_mdp_json(const TriangularMdp& mdp, std::ostream& out) {
+  ordered_json root;
+  root["format"] = "tradeoff-mdp";
+  root["version"] = 1;
+  const MdpProvenance& p = mdp.provenance();
+  root["provenance"] = {{"scenario_name", p.scenario_name},
+                        {"scenario_hash", p.scenario_hash},
+                        {"seed", p.seed},
+                        {"tool_version", p.tool_version},
+                        {"law_duration_s", p.law_duration_s},
+                        {"timeouts", p.timeouts}};
+  root["waypoints"] = mdp.waypoints();
+  root["particles"] = mdp.particles();
+  root["initial"] = mdp.initial();
+  ordered_json states = ordered_json::array();
+  for (StateId s = 0; s < mdp.state_count(); ++s) {
+    const MdpState& st = mdp.state(s);
+    ordered_json js;
+    js["id"] = s;
+    js["kind"] = kind_name(st.kind);
+    js["i"] = st.i;
+    js["j"] = st.j;
+    js["reached"] = st.reached;
+    ordered_json cs = ordered_json::array();
+    for (const Choice& c : st.choices) cs.push_back(choice_json(c, mdp.is_triangular()));
+    js["choices"] = std::move(cs);
+    states.push_back(std::move(js));
+  }
+  root["states"] = std::move(states);
+  out << root.dump(1) << '\n';
+}
+
+void write_mdp_json(const TriangularMdp& mdp, const std::string& path) {
+  AtomicFile f(path);
+  write_mdp_json(mdp, f.stream());
+  f.commit();
+}
+
+TriangularMdp read_mdp_json(std::istream& in, const std::string& source) {
+  Reader r{source};
+  ordered_json root;
+  try {
+    root = ordered_json::parse(in);
+  } catch (const nlohmann::json::parse_error& e) {
+    // nlohmann reports a byte offset; turn it into a line for the user.
+    throw InputError(source, 0, "", std::string("not valid JSON: ") + e.what());
+  }
+  if (!root.is_object()) r.fail("(root)", "expected a JSON object");
+  if (r.string(r.get(root, "format", "(root)"), "format") != "tradeoff-mdp")
+    r.fail("format", "expected \"tradeoff-mdp\"");
+  if (r.integer(r.get(root, "version", "(root)"), "version") != 1)
+    r.fail("version", "expected 1 (the only version this tool reads)");
+  const std::int64_t n = r.integer(r.get(root, "waypoints", "(root)"), "waypoints");
+  const auto& jstates = r.get(root, "states", "(root)");
+  if (!jstates.is_array()) r.fail("states", "expected an array");
+
+  auto parse_kind = [&](const std::string& k, const std::string& path) {
+    if (k == "decision") return StateKind::decision;
+    if (k == "coll") return StateKind::coll;
+    if (k == "targ") return StateKind::targ;
+    if (k == "free") return StateKind::free;
+    r.fail(path, "expected one of decision, coll, targ, free; got \"" + k + "\"");
+  };
+
+  std::vector<MdpState> states(jstates.size());
+  std::uint64_t particles = 0;
+  if (n >= 0) {
+    if (n < 1 || n > 100000) r.fail("waypoints", "expected 1..100000 (or -1 for a general MDP)");
+    particles = r.unsigned_int(r.get(root, "particles", "(root)"), "particles");
+    if (particles == 0) r.fail("particles", "expected a positive integer");
+    const std::size_t expected = static_cast<std::size_t>(n + 1) * static_cast<std::size_t>(n + 2) / 2 + 3;
+    if (jstates.size() != expected)
+      r.fail("states", "expected " + std::to_string(expected) + " states for " + std::to_string(n) +
+                           " waypoints, found " + std::to_string(jstates.size()));
+  } else if (n != -1) {
+    r.fail("waypoints", "expected a positive count, or -1 for a general MDP");
+  }
+  for (std::size_t s = 0; s < jstates.size(); ++s) {
+    const std::string path = "states[" + std::to_string(s) + "]";
+    const auto& js = jstates[s];
+    MdpState& st = states[s];
+    if (r.unsigned_int(r.get(js, "id", path), path + ".id") != s)
+      r.fail(path + ".id", "expected " + std::to_string(s) + " (states are listed in id order)");
+    st.kind = parse_kind(r.string(r.get(js, "kind", path), path + ".kind"), path + ".kind");
+    st.i = static_cast<int>(r.integer(r.get(js, "i", path), path + ".i"));
+    st.j = static_cast<int>(r.integer(r.get(js, "j", path), path + ".j"));
+    st.reached = r.unsigned_int(r.get(js, "reached", path), path + ".reached");
+    const auto& jc = r.get(js, "choices", path);
+    if (!jc.is_array()) r.fail(path + ".choices", "expected an array");
+    for (std::size_t c = 0; c < jc.size(); ++c) {
+      const std::string cpath = path + ".choices[" + std::to_string(c) + "]";
+      Choice ch;
+      const std::string an = r.string(r.get(jc[c], "action", cpath), cpath + ".action");
+      auto a = action_from_name(an);
+      if (!a) r.fail(cpath + ".action", "expected on, off, sbo, end or stay; got \"" + an + "\"");
+      ch.action = *a;
+      ch.energy_j = r.number(r.get(jc[c], "energy_j", cpath), cpath + ".energy_j");
+      ch.energy_loc_j = r.number(r.get(jc[c], "energy_loc_j", cpath), cpath + ".energy_loc_j");
+      ch.duration_s = r.number(r.get(jc[c], "duration_s", cpath), cpath + ".duration_s");
+      const auto& jt = r.get(jc[c], "transitions", cpath);
+      if (!jt.is_array() || jt.empty()) r.fail(cpath + ".transitions", "expected a non-empty array");
+      for (std::size_t t = 0; t < jt.size(); ++t) {
+        const std::string tpath = cpath + ".transitions[" + std::to_string(t) + "]";
+        if (!jt[t].is_array() || jt[t].size() != 2) r.fail(tpath, "expected [target, count]");
+        Transition tr{};
+        const std::uint64_t target = r.unsigned_int(jt[t][0], tpath + "[0]");
+        if (target >= jstates.size()) r.fail(tpath + "[0]", "target state " + std::to_string(target) + " does not exist");
+        tr.target = static_cast<StateId>(target);
+        if (n >= 0) {
+          tr.count = r.unsigned_int(jt[t][1], tpath + "[1]");
+          if (tr.count > particles) r.fail(tpath + "[1]", "count exceeds the particle count");
+          tr.probability = static_cast<double>(tr.count) / static_cast<double>(particles);
+        } else {
+          tr.count = 0;
+          tr.probability = r.number(jt[t][1], tpath + "[1]");
+          if (tr.probability < 0 || tr.probability > 1) r.fail(tpath + "[1]", "expected a probability in [0, 1]");
+        }
+        ch.transitions.push_back(tr);
+      }
+      st.choices.push_back(std::move(ch));
+    }
+  }
+
+  TriangularMdp mdp;
+  if (n >= 0) {
+    mdp = TriangularMdp(static_cast<int>(n), particles);
+    for (std::size_t s = 0; s < states.size(); ++s) {
+      const MdpState& want = mdp.state(static_cast<StateId>(s));
+      if (want.kind != states[s].kind || want.i != states[s].i || want.j != states[s].j)
+        r.fail("states[" + std::to_string(s) + "]", "kind/i/j do not match the triangular layout");
+      mdp.state(static_cast<StateId>(s)) = std::move(states[s]);
+    }
+  } else {
+    const std::uint64_t init = r.unsigned_int(r.get(root, "initial", "(root)"), "initial");
+    if (init >= states.size()) r.fail("initial", "no such state");
+    mdp = TriangularMdp::general(std::move(states), static_cast<StateId>(init));
+  }
+  if (root.contains("provenance")) {
+    const auto& jp = root["provenance"];
+    MdpProvenance& p = mdp.provenance();
+    if (jp.contains("scenario_name")) p.scenario_name = r.string(jp["scenario_name"], "provenance.scenario_name");
+    if (jp.contains("scenario_hash")) p.scenario_hash = r.string(jp["scenario_hash"], "provenance.scenario_hash");
+    if (jp.contains("seed")) p.seed = r.unsigned_int(jp["seed"], "provenance.seed");
+    if (jp.contains("tool_version")) p.tool_version = r.string(jp["tool_version"], "provenance.tool_version");
+    if (jp.contains("timeouts")) p.timeouts = r.unsigned_int(jp["timeouts"], "provenance.timeouts");
+    if (jp.contains("law_duration_s")) {
+      const auto& ld = jp["law_duration_s"];
+      if (!ld.is_array()) r.fail("provenance.law_duration_s", "expected an array");
+      for (std::size_t k = 0; k < ld.size(); ++k)
+        p.law_duration_s.push_back(r.number(ld[k], "provenance.law_duration_s[" + std::to_string(k) + "]"));
+    }
+  }
+  const std::string problem = mdp.check();
+  if (!problem.empty()) r.fail("states", problem);
+  return mdp;
+}
+
+TriangularMdp read_mdp_json(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 0, "", "cannot open the MDP file (does it exist?)");
+  return read_mdp_json(in, path);
+}
+
+}  // namespace tradeoff

@@ -1,0 +1,111 @@
+// TriangularMdp: the finite MDP the abstraction builds (DESIGN.md "The abstraction"): states
+// s_i^j (decision point i, last localized at waypoint j) plus absorbing coll, targ, free.
+// Solver, exporters and driver read it; it holds no Eigen types and no simulation state.
+// Transition probabilities are exact: counts k out of `particles()`.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace tradeoff {
+
+enum class Action { on, off, sbo, end, stay };
+
+// "on", "off", "sbo", "end", "stay" (stay = the self-loop of an absorbing state).
+const char* action_name(Action a);
+std::optional<Action> action_from_name(const std::string& name);
+
+using StateId = std::uint32_t;
+
+struct Transition {
+  StateId target;
+  // Triangular MDPs: count of the N particles, probability == count / N (exact in the files).
+  // General MDPs read from explicit files: count = 0 and only probability is meaningful.
+  std::uint64_t count;
+  double probability;
+};
+
+// One state-action pair. Rewards are expectations over the N particles leaving the state of
+// what they accrue until the next decision point or their collision (eq. (mdpCost), refined).
+struct Choice {
+  Action action;
+  std::vector<Transition> transitions;  // sorted by target, counts sum to particles
+  double energy_j = 0.0;                // everything: base power + localization bracket
+  double energy_loc_j = 0.0;            // the localization bracket only (eq. (eloc))
+  double duration_s = 0.0;
+};
+
+enum class StateKind { decision, coll, targ, free };
+
+struct MdpState {
+  StateKind kind = StateKind::decision;
+  int i = 0;  // decision point (waypoint index), 0..n; -1 for absorbing states
+  int j = 0;  // last localized at waypoint j, 0..i; -1 for absorbing states
+  std::vector<Choice> choices;
+  // Particles (of N) that reached this state in the abstraction; 0 means unreachable, and then
+  // every action goes to coll with probability 1 at cost 0.
+  std::uint64_t reached = 0;
+};
+
+// Facts about how the MDP was made, carried into every exported file's header.
+struct MdpProvenance {
+  std::string scenario_name;
+  std::string scenario_hash;  // hex digest of the scenario file's bytes
+  std::uint64_t seed = 0;
+  std::string tool_version;
+  std::vector<double> law_duration_s;  // Delta t_i for i = 1..n (index 0 is law 1)
+  std::uint64_t timeouts = 0;          // particles whose on-law hit timeout_s
+};
+
+class TriangularMdp {
+ public:
+  TriangularMdp() = default;
+  // An MDP with the triangular state space for n waypoints, no choices yet.
+  TriangularMdp(int n_waypoints, std::uint64_t particles);
+
+  int waypoints() const { return n_; }
+  std::uint64_t particles() const { return particles_; }
+  std::size_t state_count() const { return states_.size(); }
+  std::size_t choice_count() const;
+
+  // Index of s_i^j: i(i+1)/2 + j. Absorbing states follow the triangle.
+  StateId decision_state(int i, int j) const;
+  // The absorbing states; for a general MDP without such a state these return state_count().
+  StateId coll() const { return coll_; }
+  StateId targ() const { return targ_; }
+  StateId free() const { return free_; }
+  StateId initial() const { return initial_; }
+
+  const MdpState& state(StateId s) const { return states_.at(s); }
+  MdpState& state(StateId s) { return states_.at(s); }
+  const std::vector<MdpState>& states() const { return states_; }
+
+  MdpProvenance& provenance() { return provenance_; }
+  const MdpProvenance& provenance() const { return provenance_; }
+
+  // Checks the invariants every consumer relies on (counts sum to N, targets in range,
+  // transitions only to larger state indices or to self-loops of absorbing states); returns the
+  // first violation, empty if none.
+  std::string check() const;
+
+  // A general acyclic MDP (e.g. read from PRISM explicit files) has no triangle: states are
+  // given directly, coll/targ/free are the states whose kind says so (each at most one), and
+  // waypoints() is -1. Transition counts are 0 there; use Transition::probability.
+  static TriangularMdp general(std::vector<MdpState> states, StateId initial_state);
+  bool is_triangular() const { return n_ >= 0; }
+
+ private:
+  std::size_t triangle_size() const {
+    return static_cast<std::size_t>(n_ + 1) * static_cast<std::size_t>(n_ + 2) / 2;
+  }
+  int n_ = 0;
+  std::uint64_t particles_ = 1;
+  StateId initial_ = 0;
+  StateId coll_ = 0, targ_ = 0, free_ = 0;
+  std::vector<MdpState> states_;
+  MdpProvenance provenance_;
+};
+
+}  // namespace tradeoff

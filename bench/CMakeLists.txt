@@ -1,0 +1,1 @@
+# Benchmarks: added by each part of the work.

@@ -1,0 +1,5 @@
+# The executable: main.cpp plus one cmd_<name>.cpp per subcommand (they self-register).
+file(GLOB TRADEOFF_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(tradeoff ${TRADEOFF_CLI_SOURCES})
+target_link_libraries(tradeoff PRIVATE tradeoff_validation tradeoff_driver tradeoff_exporters
+  tradeoff_solver tradeoff_abstraction tradeoff_common Boost::program_options fmt::fmt)

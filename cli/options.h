@@ -1,0 +1,26 @@
+// Shared command-line helpers: Boost.Program_options parsing that turns its exceptions into
+// InputError (field = the option), and the options every command shares (--threads, --quiet).
+#pragma once
+
+#include <boost/program_options.hpp>
+#include <string>
+#include <vector>
+
+namespace tradeoff::cli {
+
+namespace po = boost::program_options;
+
+// Parses `args` against `visible` (shown in --help) plus `positional`. Returns false if --help
+// was given (after printing usage to stdout), true otherwise.
+bool parse_options(const std::string& command, const std::string& usage,
+                   const po::options_description& visible,
+                   const po::positional_options_description& positional,
+                   const std::vector<std::string>& args, po::variables_map& vm);
+
+// Number of worker threads: the --threads value, or every core when 0.
+unsigned resolve_threads(unsigned requested);
+
+// Creates OUT (and parents) if missing; InputError if it exists as a non-directory.
+void ensure_output_directory(const std::string& dir);
+
+}  // namespace tradeoff::cli

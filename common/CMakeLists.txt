@@ -1,0 +1,3 @@
+tradeoff_library(tradeoff_common
+  SOURCES input_error.cpp atomic_file.cpp progress.cpp
+  DEPS Threads::Threads)
