@@ -1,0 +1,31 @@
+// Building the TriangularMdp from a Scenario by particle simulation (DESIGN.md "The
+// abstraction"): one forward simulation per diagonal j from B~_j, diagonals in parallel, every
+// random number keyed by (seed, j, i, action) so the result is identical for any thread count.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+
+#include "abstraction/scenario.h"
+#include "abstraction/triangular_mdp.h"
+
+namespace tradeoff {
+
+struct BuildOptions {
+  std::uint64_t particles = 0;  // 0: the scenario's value
+  std::uint64_t seed = 0;       // used only when seed_set
+  bool seed_set = false;
+  unsigned threads = 1;
+  bool show_progress = true;    // on stderr, when it is a terminal
+};
+
+struct BuildStats {
+  double build_time_s = 0.0;
+  std::uint64_t particle_steps = 0;
+  double particle_steps_per_s() const { return build_time_s > 0 ? particle_steps / build_time_s : 0.0; }
+};
+
+TriangularMdp build_mdp(const Scenario& scenario, const BuildOptions& options,
+                        BuildStats* stats = nullptr);
+
+}  // namespace tradeoff

@@ -1,0 +1,85 @@
+// Scenario: everything a robot designer writes in scenario.yaml (format in
+// docs/scenario-format.md), already validated and in SI units. Produced by load_scenario(), read
+// by the abstraction and the closed-loop validation; it holds no derived quantities.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace tradeoff {
+
+enum class RobotModel { unicycle, linear2d, rover };
+const char* robot_model_name(RobotModel m);
+
+struct Point2 {
+  double x_m = 0.0;
+  double y_m = 0.0;
+};
+
+using Polygon = std::vector<Point2>;  // simple polygon, vertices in order, not closed
+
+struct Sensor {
+  double sigma = 0.0;   // measurement noise std (m for positions, m/s and rad for v, theta)
+  double rate_hz = 0.0;
+};
+
+struct Workspace {
+  double x_min_m = 0.0, x_max_m = 10.0, y_min_m = 0.0, y_max_m = 10.0;
+  std::vector<Polygon> obstacles;
+  std::vector<std::string> obstacle_names;
+  Polygon target;
+};
+
+struct RoverLimits {
+  double max_speed_mps = 0.5;
+  double max_turn_rate_radps = 1.0;
+  double max_accel_mps2 = 0.5;
+  double footprint_length_m = 0.9;
+  double footprint_width_m = 0.8;
+};
+
+struct ControllerParams {
+  // Gains of the dynamic feedback linearization law, eq. (controller).
+  double k1 = 1.0, k2 = 2.236, k3 = 1.0, k4 = 2.236;
+  double v_min_mps = 0.05;  // the law divides by max(v, v_min) where it divides by v
+  // linear2d: LQR weights of the waypoint regulator u = -K (x - x~_i) (state, control).
+  double lqr_q = 1.0, lqr_r = 1.0;
+  double eps_mean_m = 0.05;   // trigger: ||x_hat_pos - x~_i|| < eps_mean
+  double eps_var = 1e-4;      // trigger: max |P - Q_i| < eps_var (units of P)
+  double timeout_s = 60.0;    // an on-law still running after this ends anyway
+  double reach_radius_m = 0.1;  // Delta t_i: nominal enters this disc around x~_i
+};
+
+struct LocalizationModule {
+  double boot_time_s = 5.0;   // T_boot
+  double boot_energy_j = 40.0;  // E_boot (spent at E_boot / T_boot while booting)
+  double on_power_w = 8.0;    // P_on
+};
+
+struct Scenario {
+  std::string name;
+  std::string source_path;   // file it was read from
+  std::string source_hash;   // hex digest of that file's bytes
+  RobotModel model = RobotModel::unicycle;
+  double dt_s = 0.0125;
+  double sigma_w = 0.01;     // process noise: each step adds sigma_w sqrt(dt) xi
+  Sensor odometry;
+  Sensor localization;
+  ControllerParams controller;
+  RoverLimits rover;
+  Workspace workspace;
+  std::vector<double> initial_state;  // full state: unicycle/rover (x1, x2, v, theta), linear2d (x1, x2)
+  std::vector<Point2> waypoints;      // x~_1 .. x~_n
+  LocalizationModule localization_module;
+  double base_power_w = 42.0;  // drawn all the time; localization adds its bracket on top
+  std::uint64_t particles = 10000;
+  std::uint64_t seed = 1;
+  std::vector<std::string> objectives;  // names as in pareto.csv: E_energy, P_coll, P_targ, ...
+
+  int state_dim() const { return model == RobotModel::linear2d ? 2 : 4; }
+  int waypoint_count() const { return static_cast<int>(waypoints.size()); }
+};
+
+}  // namespace tradeoff
