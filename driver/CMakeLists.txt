@@ -1,3 +1,5 @@
-# Filled in by the driver work; an empty interface library until then.
-add_library(tradeoff_driver INTERFACE)
-target_link_libraries(tradeoff_driver INTERFACE tradeoff_abstraction)
+# The PRISM driver: running external PRISM / PRISM-games processes, parsing their logs and files.
+file(GLOB TRADEOFF_DRIVER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+tradeoff_library(tradeoff_driver
+  SOURCES ${TRADEOFF_DRIVER_SOURCES}
+  DEPS tradeoff_abstraction tradeoff_common fmt::fmt)

@@ -1,0 +1,95 @@
+// parse_prism_log on real logs: banner, Error/Warning/Result lines (with their line numbers,
+// checked against the files), and crash/out-of-memory signs.
+#include "driver/prism_log.h"
+
+#include <gtest/gtest.h>
+
+#include "common/input_error.h"
+#include "test/driver/prism_fixture.h"
+
+namespace tradeoff {
+namespace {
+
+using test::games_fixture;
+using test::prism_fixture;
+using test::slurp;
+
+TEST(PrismLog, ReadsBannerOfPrism) {
+  PrismLog log = read_prism_log(prism_fixture("out_p1.log"));
+  EXPECT_EQ(log.program, "PRISM");
+  EXPECT_EQ(log.version, "4.10.2-dev");
+  EXPECT_EQ(log.program_and_version(), "PRISM 4.10.2-dev");
+  EXPECT_TRUE(log.errors.empty());
+  EXPECT_TRUE(log.warnings.empty());
+  ASSERT_EQ(log.results.size(), 1u);
+  EXPECT_EQ(log.results[0].text, "3.5077255871446225");
+  EXPECT_EQ(log.results[0].line, 110);
+  EXPECT_FALSE(log.out_of_memory);
+}
+
+TEST(PrismLog, ReadsBannerOfPrismGamesWithBaseVersion) {
+  PrismLog log = read_prism_log(games_fixture("outg_p1_pareto_eps0.log"));
+  EXPECT_EQ(log.program, "PRISM-games");
+  EXPECT_EQ(log.version, "3.2.5-dev");
+  EXPECT_EQ(log.version_line, "3.2.5-dev (based on PRISM 4.10.2-dev)");
+  EXPECT_EQ(log.program_and_version(), "PRISM-games 3.2.5-dev (based on PRISM 4.10.2-dev)");
+  ASSERT_EQ(log.results.size(), 1u);
+  EXPECT_EQ(log.results[0].text.rfind("[Lexplicit.Pareto;@", 0), 0u);
+}
+
+TEST(PrismLog, FindsErrorLineOfUnsupportedQuery) {
+  PrismLog log = read_prism_log(prism_fixture("out_p4.log"));
+  ASSERT_EQ(log.errors.size(), 1u);
+  EXPECT_EQ(log.errors[0].line, 91);
+  EXPECT_EQ(log.errors[0].text, "Pareto curve generation is currently only supported for 2 objectives.");
+  EXPECT_TRUE(log.results.empty());
+}
+
+TEST(PrismLog, FindsErrorsOfPrismGames) {
+  PrismLog conj = read_prism_log(games_fixture("outg_mdp_conj.log"));
+  ASSERT_EQ(conj.errors.size(), 1u);
+  EXPECT_EQ(conj.errors[0].line, 63);
+  PrismLog player = read_prism_log(games_fixture("outg_mdp_smgsyntax.log"));
+  ASSERT_EQ(player.errors.size(), 1u);
+  EXPECT_EQ(player.errors[0].text, "Unknown player \"p1\".");
+}
+
+TEST(PrismLog, FindsWarnings) {
+  PrismLog log = read_prism_log(prism_fixture("out_p5_lp_adv.log"));
+  ASSERT_EQ(log.warnings.size(), 1u);
+  EXPECT_EQ(log.warnings[0].text, "Disabling Prob1 since this is needed for adversary generation");
+  EXPECT_TRUE(log.errors.empty());
+  PrismLog games = read_prism_log(games_fixture("outg_p3_strat.log"));
+  ASSERT_EQ(games.warnings.size(), 1u);
+  EXPECT_EQ(games.warnings[0].text, "Switching to explicit engine to allow strategy generation.");
+}
+
+TEST(PrismLog, DetectsOutOfMemoryAndJavaExceptions) {
+  PrismLog log = parse_prism_log(
+      "PRISM\n=====\n\nVersion: 4.10.2-dev\n\nException in thread \"main\" "
+      "java.lang.OutOfMemoryError: Java heap space\n\tat prism.Foo.bar(Foo.java:1)\n");
+  EXPECT_TRUE(log.out_of_memory);
+  ASSERT_EQ(log.exceptions.size(), 1u);
+  EXPECT_EQ(log.exceptions[0].line, 6);
+}
+
+TEST(PrismLog, EmptyOrForeignTextHasNoBanner) {
+  PrismLog log = parse_prism_log("garbage\n\x01\x02 not prism\nResult\n");
+  EXPECT_TRUE(log.program.empty());
+  EXPECT_TRUE(log.version.empty());
+  EXPECT_TRUE(log.results.empty());
+  EXPECT_EQ(log.program_and_version(), "PRISM (unknown version)");
+  EXPECT_TRUE(parse_prism_log("").errors.empty());
+}
+
+TEST(PrismLog, MissingFileIsAnExternalErrorNamingIt) {
+  try {
+    read_prism_log("/nonexistent/dir/run.log");
+    FAIL();
+  } catch (const ExternalError& e) {
+    EXPECT_EQ(e.log_path(), "/nonexistent/dir/run.log");
+  }
+}
+
+}  // namespace
+}  // namespace tradeoff
