@@ -3,6 +3,7 @@
 // random number keyed by (seed, j, i, action) so the result is identical for any thread count.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 
@@ -17,6 +18,7 @@ struct BuildOptions {
   bool seed_set = false;
   unsigned threads = 1;
   bool show_progress = true;    // on stderr, when it is a terminal
+  std::size_t max_memory_bytes = 0;  // refuse to build above this; 0: default_memory_cap_bytes()
 };
 
 struct BuildStats {
@@ -25,6 +27,13 @@ struct BuildStats {
   double particle_steps_per_s() const { return build_time_s > 0 ? particle_steps / build_time_s : 0.0; }
 };
 
+// Half of the machine's physical memory: the default cap for --max-memory.
+std::size_t default_memory_cap_bytes();
+// What build_mdp will allocate for this many particles and threads (estimated before allocating).
+std::size_t estimate_build_memory_bytes(const Scenario& scenario, std::uint64_t particles,
+                                        unsigned threads);
+
+// Throws InputError when the memory estimate exceeds the cap or a law is unreachable.
 TriangularMdp build_mdp(const Scenario& scenario, const BuildOptions& options,
                         BuildStats* stats = nullptr);
 

@@ -1,15 +1,19 @@
 #include "common/input_error.h"
 
+#include <sstream>
+
 namespace tradeoff {
 namespace {
 
 std::string format_message(const std::string& file, int line, const std::string& field,
                            const std::string& problem) {
-  std::string where = file.empty() ? std::string("<input>") : file;
-  if (line > 0) where += ":" + std::to_string(line);
-  std::string out = where + ": ";
-  if (!field.empty()) out += "field '" + field + "': ";
-  return out + problem;
+  std::ostringstream out;
+  out << (file.empty() ? "<input>" : file.c_str());
+  if (line > 0) out << ':' << line;
+  out << ": ";
+  if (!field.empty()) out << "field '" << field << "': ";
+  out << problem;
+  return out.str();
 }
 
 }  // namespace

@@ -3,7 +3,12 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # tradeoff_test(NAME SOURCE DEPS...): one test executable per unit.
+option(TRADEOFF_SKIP_MISSING_TESTS "Skip tests whose source file does not exist yet" OFF)
 function(tradeoff_test name source)
+  if(TRADEOFF_SKIP_MISSING_TESTS AND NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${source})
+    message(WARNING "skipping test ${name}: ${source} not found")
+    return()
+  endif()
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest_main GTest::gmock)
   target_compile_definitions(${name} PRIVATE

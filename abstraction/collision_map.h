@@ -1,0 +1,41 @@
+// CollisionMap: the collision test run at every integration step of every particle. A raster
+// classifies cells as surely free, surely in collision, or mixed; only mixed cells (near an
+// obstacle boundary) fall back to the exact polygon test, so the answer is exact and fast.
+// Collision = the robot's disc (radius = footprint circumradius, 0 for point robots) meets an
+// obstacle, or leaves the workspace bounds. Immutable after construction; thread-safe to read.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "abstraction/scenario.h"
+
+namespace tradeoff {
+
+class CollisionMap {
+ public:
+  CollisionMap(const Workspace& workspace, double robot_radius_m, double cell_m = 0.02);
+
+  bool collides(double x, double y) const {
+    const double fx = (x - x0_) * inv_cell_, fy = (y - y0_) * inv_cell_;
+    if (!(fx >= 0.0 && fy >= 0.0 && fx < nx_ && fy < ny_)) return true;  // also catches NaN
+    const std::uint8_t c = cells_[static_cast<std::size_t>(fy) * nx_ + static_cast<std::size_t>(fx)];
+    if (c != kMixed) return c == kBlocked;
+    return clearance(x, y) < 0.0;
+  }
+
+  // Signed clearance of the robot disc: negative means collision (1-Lipschitz in the position).
+  double clearance(double x, double y) const;
+
+  double robot_radius_m() const { return radius_; }
+
+ private:
+  static constexpr std::uint8_t kFree = 0, kBlocked = 1, kMixed = 2;
+  Workspace ws_;
+  double radius_;
+  double x0_, y0_, inv_cell_;
+  int nx_, ny_;
+  std::vector<std::uint8_t> cells_;
+};
+
+}  // namespace tradeoff

@@ -1,0 +1,25 @@
+// Planar geometry for workspaces: point-in-polygon, signed distance to a polygon, and the
+// validity checks the scenario loader needs (degenerate or self-intersecting polygons).
+// Pure functions on Point2/Polygon; no allocation in the hot paths.
+#pragma once
+
+#include "abstraction/scenario.h"
+
+namespace tradeoff {
+
+// Even-odd crossing test; points on the boundary may go either way (measure zero).
+bool point_in_polygon(const Polygon& poly, double x, double y);
+
+// Euclidean distance from (x, y) to the polygon's boundary.
+double distance_to_boundary(const Polygon& poly, double x, double y);
+
+// Negative inside, positive outside, magnitude = distance to the boundary.
+double signed_distance(const Polygon& poly, double x, double y);
+
+// Twice the signed area (positive for counter-clockwise vertex order).
+double doubled_area(const Polygon& poly);
+
+// True if two non-adjacent edges intersect or touch.
+bool is_self_intersecting(const Polygon& poly);
+
+}  // namespace tradeoff

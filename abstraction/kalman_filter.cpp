@@ -1,0 +1,50 @@
+#include "abstraction/kalman_filter.h"
+
+#include <stdexcept>
+
+namespace tradeoff {
+namespace {
+
+// One period of the recursion from an a-posteriori P to the next a-posteriori P.
+Cov riccati_period(const Cov& P, const Cov& F, const Cov& Qd, double sigma, int steps) {
+  Cov Pm = P;
+  for (int k = 0; k < steps; ++k) covariance_predict(Pm, F, Qd);
+  Cov Pp = Pm;
+  covariance_update(Pp, sigma);
+  return Pp;
+}
+
+}  // namespace
+
+void covariance_predict(Cov& P, const Cov& F, const Cov& Qd) {
+  P = F * P * F.transpose() + Qd;
+}
+
+Cov covariance_update(Cov& P, double sigma) {
+  const int n = static_cast<int>(P.rows());
+  Cov S = P;
+  S.diagonal().array() += sigma * sigma;
+  // K = P S^-1; S is symmetric positive definite.
+  const Cov K = S.llt().solve(P).transpose();
+  Cov P_next = (Cov::Identity(n, n) - K) * P;
+  P = 0.5 * (P_next + P_next.transpose());
+  return K;
+}
+
+Cov steady_state_covariance(const Cov& F, const Cov& Qd, double sigma, int steps) {
+  if (steps < 1) throw std::invalid_argument("steady_state_covariance: steps must be >= 1");
+  Cov P = Cov::Zero(F.rows(), F.cols());
+  for (int it = 0; it < 200000; ++it) {
+    Cov next = riccati_period(P, F, Qd, sigma, steps);
+    const double change = (next - P).cwiseAbs().maxCoeff();
+    P = next;
+    if (change <= 1e-15 * (1.0 + P.cwiseAbs().maxCoeff())) break;
+  }
+  return P;
+}
+
+double riccati_residual(const Cov& P, const Cov& F, const Cov& Qd, double sigma, int steps) {
+  return (riccati_period(P, F, Qd, sigma, steps) - P).cwiseAbs().maxCoeff();
+}
+
+}  // namespace tradeoff

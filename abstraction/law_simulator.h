@@ -1,0 +1,77 @@
+// LawSimulator: executes one control law of the trajectory on a set of particles (the closed
+// loop of true dynamics, sensors, Kalman filter and controller), with the termination rule of
+// eq. (termrule): time-triggered while localization is not on, convergence-triggered once it is.
+// Used by the MDP builder (N particles at once) and by the closed-loop validation (one robot).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "abstraction/belief_particles.h"
+#include "abstraction/collision_map.h"
+#include "abstraction/random_stream.h"
+#include "abstraction/robot_dynamics.h"
+
+namespace tradeoff {
+
+// What the localization module does during one law.
+struct LawPhase {
+  int law = 1;                 // i: drives toward waypoint x~_i
+  double wx = 0.0, wy = 0.0;   // x~_i
+  // Time trigger: the law ends after exactly this many steps (used when localization is not on
+  // at any point of the law). Ignored when on_after_steps >= 0.
+  int fixed_steps = 0;
+  // Localization is on from this step of the law on (0: from the start; k > 0: booting ends
+  // after k steps); -1: not on during this law. When >= 0 the law ends by its trigger.
+  int on_after_steps = -1;
+  bool booting = false;        // the steps before on_after_steps (or all steps) are booting
+  const Cov* q_target = nullptr;  // Q_i, for the trigger's covariance condition
+};
+
+// Per-particle bookkeeping over one action (one or more laws); indices are particle slots.
+struct ParticleLedger {
+  std::vector<std::uint32_t> steps_total, steps_boot, steps_on;
+  std::vector<std::uint8_t> collided;
+  void reset(std::size_t n) {
+    steps_total.assign(n, 0);
+    steps_boot.assign(n, 0);
+    steps_on.assign(n, 0);
+    collided.assign(n, 0);
+  }
+};
+
+struct SensorTiming {
+  double sigma_odometry, sigma_localization;
+  int odometry_steps, localization_steps;  // measurement periods in integration steps
+};
+
+class LawSimulator {
+ public:
+  LawSimulator(const RobotDynamics& dynamics, const CollisionMap& collision, SensorTiming sensors,
+               double eps_mean_m, double eps_var, int timeout_steps);
+
+  // Runs one law for the particles listed in `active` (slot indices into `b`), advancing
+  // `step_counter` (the action's step index, which keys the random streams). On return `active`
+  // holds the particles still running (empty after a convergence-triggered law) and `ledger`
+  // has the steps each particle spent. `linearize_at_estimate` makes the filter linearize at
+  // particle slot 0's estimate instead of the nominal (the single-robot validation's real EKF).
+  // Returns the number of particle-steps simulated.
+  std::uint64_t run(BeliefParticles& b, const LawPhase& phase, const RandomStream& process_noise,
+                    const RandomStream& measurement_noise, std::uint64_t& step_counter,
+                    std::vector<std::uint32_t>& active, ParticleLedger& ledger,
+                    std::uint64_t* timeouts, bool linearize_at_estimate = false) const;
+
+  const RobotDynamics& dynamics() const { return dyn_; }
+  const CollisionMap& collision() const { return coll_; }
+  const SensorTiming& sensors() const { return sensors_; }
+  int timeout_steps() const { return timeout_steps_; }
+
+ private:
+  const RobotDynamics& dyn_;
+  const CollisionMap& coll_;
+  SensorTiming sensors_;
+  double eps_mean_m_, eps_var_;
+  int timeout_steps_;
+};
+
+}  // namespace tradeoff

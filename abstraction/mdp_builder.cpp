@@ -1,0 +1,305 @@
+#include "abstraction/mdp_builder.h"
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <mutex>
+#include <thread>
+
+#include "abstraction/belief_particles.h"
+#include "abstraction/collision_map.h"
+#include "abstraction/geometry.h"
+#include "abstraction/kalman_filter.h"
+#include "abstraction/law_simulator.h"
+#include "abstraction/nominal_chain.h"
+#include "abstraction/resampling.h"
+#include "abstraction/simulation_setup.h"
+#include "common/input_error.h"
+#include "common/memory.h"
+#include "common/progress.h"
+
+namespace tradeoff {
+namespace {
+
+// Stream codes: the `action` part of a (seed, j, i, action) stream key.
+enum StreamCode : std::uint32_t { kOn = 1, kOff = 2, kSbo = 3, kBelief = 5, kResample = 6 };
+
+class DiagonalBuilder {
+ public:
+  DiagonalBuilder(const Scenario& sc, const SimulationSetup& setup, std::uint64_t particles,
+                  std::uint64_t seed)
+      : sc_(sc), setup_(setup), n_particles_(particles), seed_(seed) {}
+
+  // Builds every state s_i^j of diagonal j (one forward simulation from B~_j).
+  void build(int j, TriangularMdp& mdp, std::atomic<std::uint64_t>& particle_steps,
+             std::atomic<std::uint64_t>& timeouts, Progress* progress) const {
+    const int n = sc_.waypoint_count();
+    const std::size_t N = n_particles_;
+    BeliefParticles b = initial_belief(j);
+    std::uint64_t reached = N;
+    ParticleLedger ledger;
+    std::uint64_t steps = 0, timeouts_here = 0;
+    for (int i = j; i <= n; ++i) {
+      MdpState& st = mdp.state(mdp.decision_state(i, j));
+      st.reached = reached;
+      if (progress) progress->advance();
+      if (reached == 0) {
+        add_unreachable_choices(mdp, i, j);
+        continue;
+      }
+      if (i == n) {
+        std::uint64_t in_target = 0;
+        for (std::size_t p = 0; p < N; ++p)
+          if (point_in_polygon(sc_.workspace.target, b.x[0][p], b.x[1][p])) ++in_target;
+        st.choices.push_back(make_choice(Action::end, mdp.targ(), in_target, mdp.free(), nullptr, mdp));
+        continue;
+      }
+      if (i == j) {  // on: law i+1 with localization on until its trigger
+        BeliefParticles c = b;
+        std::vector<std::uint32_t> active = all_slots(N);
+        ledger.reset(N);
+        std::uint64_t step_counter = 0;
+        LawPhase ph = phase(i + 1);
+        ph.on_after_steps = 0;
+        steps += setup_.simulator.run(c, ph, stream(j, i, kOn, StreamPurpose::process),
+                                      stream(j, i, kOn, StreamPurpose::measurement), step_counter,
+                                      active, ledger, &timeouts_here);
+        st.choices.push_back(make_choice(Action::on, mdp.decision_state(i + 1, i + 1),
+                                         survivors(ledger, N), mdp.coll(), &ledger, mdp));
+      }
+      const int m = setup_.chain.sbo_target(i, setup_.boot_steps);
+      if (i > j && m > 0) {  // sbo: odometry while booting, then on until law m's trigger
+        BeliefParticles c = b;
+        std::vector<std::uint32_t> active = all_slots(N);
+        ledger.reset(N);
+        std::uint64_t step_counter = 0;
+        int boot_left = setup_.boot_steps;
+        const RandomStream proc = stream(j, i, kSbo, StreamPurpose::process);
+        const RandomStream meas = stream(j, i, kSbo, StreamPurpose::measurement);
+        for (int k = i + 1; k <= m && !active.empty(); ++k) {
+          LawPhase ph = phase(k);
+          ph.booting = true;
+          if (k < m) {
+            boot_left -= ph.fixed_steps;
+          } else {
+            ph.on_after_steps = boot_left;
+          }
+          steps += setup_.simulator.run(c, ph, proc, meas, step_counter, active, ledger, &timeouts_here);
+        }
+        st.choices.push_back(make_choice(Action::sbo, mdp.decision_state(m, m),
+                                         survivors(ledger, N), mdp.coll(), &ledger, mdp));
+      }
+      {  // off: law i+1 for Delta t_{i+1} with odometry only; the survivors become s_{i+1}^j
+        std::vector<std::uint32_t> active = all_slots(N);
+        ledger.reset(N);
+        std::uint64_t step_counter = 0;
+        steps += setup_.simulator.run(b, phase(i + 1), stream(j, i, kOff, StreamPurpose::process),
+                                      stream(j, i, kOff, StreamPurpose::measurement), step_counter,
+                                      active, ledger, &timeouts_here);
+        const std::uint64_t k = survivors(ledger, N);
+        st.choices.push_back(make_choice(Action::off, mdp.decision_state(i + 1, j), k, mdp.coll(),
+                                         &ledger, mdp));
+        reached = k;
+        if (k > 0) {
+          // `active` holds exactly the survivors, in slot order.
+          const double u = stream(j, i + 1, kResample, StreamPurpose::resample).uniform(0, 0);
+          resample(b, active, N, u);
+        }
+      }
+    }
+    particle_steps += steps;
+    timeouts += timeouts_here;
+  }
+
+ private:
+  RandomStream stream(int j, int i, std::uint32_t code, StreamPurpose purpose) const {
+    return RandomStream(StreamKey{seed_, static_cast<std::uint32_t>(j), static_cast<std::uint32_t>(i), code},
+                        purpose);
+  }
+
+  LawPhase phase(int law) const {
+    LawPhase ph;
+    ph.law = law;
+    const Point2 w = sc_.waypoints[static_cast<std::size_t>(law - 1)];
+    ph.wx = w.x_m;
+    ph.wy = w.y_m;
+    ph.fixed_steps = setup_.chain.law(law).delta_steps;
+    ph.q_target = &setup_.chain.law(law).q;
+    return ph;
+  }
+
+  static std::vector<std::uint32_t> all_slots(std::size_t n) {
+    std::vector<std::uint32_t> v(n);
+    for (std::size_t p = 0; p < n; ++p) v[p] = static_cast<std::uint32_t>(p);
+    return v;
+  }
+
+  static std::uint64_t survivors(const ParticleLedger& ledger, std::size_t n) {
+    std::uint64_t k = 0;
+    for (std::size_t p = 0; p < n; ++p) k += ledger.collided[p] ? 0 : 1;
+    return k;
+  }
+
+  // B~_j: the estimate is the nominal chain's, the true state is estimate + N(0, Q_j).
+  BeliefParticles initial_belief(int j) const {
+    const std::size_t N = n_particles_;
+    const int dim = setup_.dynamics.dim();
+    BeliefParticles b;
+    b.resize(dim, N);
+    b.steps_since_measurement = 0;
+    if (j == 0) {
+      for (int d = 0; d < dim; ++d) {
+        std::fill(b.x[d].begin(), b.x[d].end(), setup_.chain.initial[d]);
+        std::fill(b.xh[d].begin(), b.xh[d].end(), setup_.chain.initial[d]);
+      }
+      b.P = Cov::Zero(dim, dim);
+      b.nominal = setup_.chain.initial;
+      return b;
+    }
+    const NominalLaw& law = setup_.chain.law(j);
+    b.P = law.q;
+    b.nominal = law.belief_mean;
+    const Cov L = law.q.llt().matrixL();
+    const RandomStream rs = stream(j, j, kBelief, StreamPurpose::belief);
+    double xi[kMaxStateDim];
+    for (std::size_t p = 0; p < N; ++p) {
+      rs.normal4(p, 0, xi);
+      for (int d = 0; d < dim; ++d) {
+        double e = 0.0;
+        for (int c = 0; c <= d; ++c) e += L(d, c) * xi[c];
+        b.x[d][p] = law.belief_mean[d] + e;
+        b.xh[d][p] = law.belief_mean[d];
+      }
+    }
+    return b;
+  }
+
+  // The expectation over the N particles of what each accrued (eq. (mdpCost), refined so that a
+  // collided robot stops consuming at its collision).
+  Choice make_choice(Action a, StateId to, std::uint64_t k, StateId rest, const ParticleLedger* ledger,
+                     const TriangularMdp& mdp) const {
+    const std::uint64_t N = n_particles_;
+    Choice c;
+    c.action = a;
+    auto add = [&](StateId s, std::uint64_t count) {
+      if (count > 0)
+        c.transitions.push_back(Transition{s, count, static_cast<double>(count) / static_cast<double>(N)});
+    };
+    if (to < rest) {
+      add(to, k);
+      add(rest, N - k);
+    } else {
+      add(rest, N - k);
+      add(to, k);
+    }
+    (void)mdp;
+    if (ledger) {
+      const double dt = sc_.dt_s;
+      const double boot_w = sc_.localization_module.boot_energy_j / sc_.localization_module.boot_time_s;
+      std::uint64_t total = 0, boot = 0, on = 0;
+      for (std::size_t p = 0; p < N; ++p) {
+        total += ledger->steps_total[p];
+        boot += ledger->steps_boot[p];
+        on += ledger->steps_on[p];
+      }
+      const double inv_n = 1.0 / static_cast<double>(N);
+      c.duration_s = dt * static_cast<double>(total) * inv_n;
+      c.energy_loc_j = dt * (boot_w * static_cast<double>(boot) +
+                             sc_.localization_module.on_power_w * static_cast<double>(on)) * inv_n;
+      c.energy_j = sc_.base_power_w * c.duration_s + c.energy_loc_j;
+    }
+    return c;
+  }
+
+  void add_unreachable_choices(TriangularMdp& mdp, int i, int j) const {
+    MdpState& st = mdp.state(mdp.decision_state(i, j));
+    const std::uint64_t N = n_particles_;
+    auto to_coll = [&](Action a) {
+      st.choices.push_back(Choice{a, {Transition{mdp.coll(), N, 1.0}}});
+    };
+    const int n = sc_.waypoint_count();
+    if (i == n) {
+      to_coll(Action::end);
+      return;
+    }
+    if (i == j) to_coll(Action::on);
+    if (i > j && setup_.chain.sbo_target(i, setup_.boot_steps) > 0) to_coll(Action::sbo);
+    to_coll(Action::off);
+  }
+
+  const Scenario& sc_;
+  const SimulationSetup& setup_;
+  std::uint64_t n_particles_;
+  std::uint64_t seed_;
+};
+
+}  // namespace
+
+std::size_t default_memory_cap_bytes() { return physical_memory_bytes() / 2; }
+
+std::size_t estimate_build_memory_bytes(const Scenario& sc, std::uint64_t particles, unsigned threads) {
+  const int n = sc.waypoint_count();
+  const std::size_t per_particle = 3 * BeliefParticles::bytes_for(sc.state_dim(), 1) + 4 * 3 + 1 + 4;
+  const std::size_t states = static_cast<std::size_t>(n + 1) * static_cast<std::size_t>(n + 2) / 2 + 3;
+  return static_cast<std::size_t>(threads) * per_particle * particles + states * 400;
+}
+
+TriangularMdp build_mdp(const Scenario& sc, const BuildOptions& options, BuildStats* stats) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::uint64_t N = options.particles > 0 ? options.particles : sc.particles;
+  const std::uint64_t seed = options.seed_set ? options.seed : sc.seed;
+  const unsigned threads = std::max(1u, options.threads);
+  if (N > 0xffffffffull)
+    throw InputError(sc.source_path, 0, "particles", "expected at most 4294967295 particles");
+  const std::size_t need = estimate_build_memory_bytes(sc, N, threads);
+  const std::size_t cap = options.max_memory_bytes > 0 ? options.max_memory_bytes : default_memory_cap_bytes();
+  if (need > cap)
+    throw InputError(sc.source_path, 0, "particles",
+                     std::to_string(N) + " particles need about " + std::to_string(need >> 20) +
+                         " MiB, above the memory cap of " + std::to_string(cap >> 20) +
+                         " MiB; expected fewer particles or a larger --max-memory");
+
+  const SimulationSetup setup(sc);
+  const int n = sc.waypoint_count();
+  TriangularMdp mdp(n, N);
+  MdpProvenance& prov = mdp.provenance();
+  prov.scenario_name = sc.name;
+  prov.scenario_hash = sc.source_hash;
+  prov.seed = seed;
+  prov.tool_version = TRADEOFF_VERSION;
+  for (const NominalLaw& law : setup.chain.laws) prov.law_duration_s.push_back(law.delta_steps * sc.dt_s);
+
+  const DiagonalBuilder builder(sc, setup, N, seed);
+  std::atomic<int> next{0};
+  std::atomic<std::uint64_t> particle_steps{0}, timeouts{0};
+  const std::size_t decision_states = static_cast<std::size_t>(n + 1) * static_cast<std::size_t>(n + 2) / 2;
+  Progress::set_enabled(options.show_progress);
+  Progress progress("abstraction: states built", decision_states, "states");
+  std::mutex error_mutex;
+  std::exception_ptr error;
+  auto worker = [&]() {
+    try {
+      for (int j; (j = next.fetch_add(1)) <= n;) builder.build(j, mdp, particle_steps, timeouts, &progress);
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(error_mutex);
+      if (!error) error = std::current_exception();
+      next = n + 1;
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+  prov.timeouts = timeouts;
+
+  if (stats) {
+    stats->build_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    stats->particle_steps = particle_steps;
+  }
+  const std::string problem = mdp.check();
+  if (!problem.empty()) throw std::logic_error("abstraction produced an invalid MDP: " + problem);
+  return mdp;
+}
+
+}  // namespace tradeoff

@@ -1,0 +1,90 @@
+// RobotDynamics: the continuous models of DESIGN.md, their feedback controllers and the
+// Euler-Maruyama step, for the unicycle (eq. (unicycle) with the DFL law of eq. (controller)),
+// the rover (the unicycle with speed, turn-rate and acceleration limits) and the linear 2-D
+// system with an LQR waypoint regulator. Scalar inline functions on raw arrays, so the particle
+// kernel and the single-robot validation share one implementation.
+#pragma once
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+
+#include "abstraction/scenario.h"
+
+namespace tradeoff {
+
+constexpr int kMaxStateDim = 4;
+using Cov = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxStateDim, kMaxStateDim>;
+
+class RobotDynamics {
+ public:
+  explicit RobotDynamics(const Scenario& scenario);
+
+  int dim() const { return dim_; }
+  double dt_s() const { return dt_; }
+  RobotModel model() const { return model_; }
+
+  // u = g_i(x_hat): drives the position toward the waypoint (wx, wy).
+  void control(const double* xh, double wx, double wy, double* u) const {
+    if (model_ == RobotModel::linear2d) {
+      // u = -K (x_hat - x~) - A x~, the feed-forward making x~ an equilibrium.
+      const double e0 = xh[0] - wx, e1 = xh[1] - wy;
+      u[0] = -(k_lqr_(0, 0) * e0 + k_lqr_(0, 1) * e1) - (a_(0, 0) * wx + a_(0, 1) * wy);
+      u[1] = -(k_lqr_(1, 0) * e0 + k_lqr_(1, 1) * e1) - (a_(1, 0) * wx + a_(1, 1) * wy);
+      return;
+    }
+    const double v = xh[2], c = std::cos(xh[3]), s = std::sin(xh[3]);
+    // eq. (controller): DFL with an outer linear law, dividing by max(v, v_min).
+    const double ub1 = k1_ * (wx - xh[0]) - k2_ * v * c;
+    const double ub2 = k3_ * (wy - xh[1]) - k4_ * v * s;
+    const double v_div = std::max(v, v_min_);
+    u[0] = ub1 * c + ub2 * s;
+    u[1] = (ub2 * c - ub1 * s) / v_div;
+    if (model_ == RobotModel::rover) {
+      u[0] = std::clamp(u[0], -a_max_, a_max_);
+      u[1] = std::clamp(u[1], -w_max_, w_max_);
+    }
+  }
+
+  // x <- x + f(x, u) dt + noise_scale * xi (xi standard normal; noise_scale = sigma_w sqrt(dt)
+  // for the true state, 0 for the estimate's prediction).
+  void step(double* x, const double* u, const double* xi, double noise_scale) const {
+    if (model_ == RobotModel::linear2d) {
+      const double f0 = a_(0, 0) * x[0] + a_(0, 1) * x[1] + u[0];
+      const double f1 = a_(1, 0) * x[0] + a_(1, 1) * x[1] + u[1];
+      x[0] += f0 * dt_ + noise_scale * xi[0];
+      x[1] += f1 * dt_ + noise_scale * xi[1];
+      return;
+    }
+    const double v = x[2], c = std::cos(x[3]), s = std::sin(x[3]);
+    x[0] += v * c * dt_ + noise_scale * xi[0];
+    x[1] += v * s * dt_ + noise_scale * xi[1];
+    x[2] += u[0] * dt_ + noise_scale * xi[2];
+    x[3] += u[1] * dt_ + noise_scale * xi[3];
+    if (model_ == RobotModel::rover) x[2] = std::clamp(x[2], -v_max_, v_max_);
+  }
+  void predict(double* x, const double* u) const {
+    static const double zero[kMaxStateDim] = {0, 0, 0, 0};
+    step(x, u, zero, 0.0);
+  }
+
+  // F = I + dt df/dx at x (the extended filter's linearization; constant for linear2d).
+  Cov transition_jacobian(const double* x) const;
+  // Process noise covariance of one step: sigma_w^2 dt I.
+  Cov process_covariance() const;
+  double process_noise_scale() const { return sigma_w_ * std::sqrt(dt_); }
+
+ private:
+  RobotModel model_;
+  int dim_;
+  double dt_, sigma_w_;
+  double k1_, k2_, k3_, k4_, v_min_;
+  double v_max_, w_max_, a_max_;
+  Eigen::Matrix2d a_;      // linear2d drift
+  Eigen::Matrix2d k_lqr_;  // linear2d feedback gain
+};
+
+// Discrete LQR gain for x+ = F x + G u with weights q I, r I (iterated Riccati recursion).
+Eigen::Matrix2d lqr_gain(const Eigen::Matrix2d& F, const Eigen::Matrix2d& G, double q, double r);
+
+}  // namespace tradeoff

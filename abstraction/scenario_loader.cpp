@@ -1,0 +1,352 @@
+#include "abstraction/scenario_loader.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "abstraction/collision_map.h"
+#include "abstraction/geometry.h"
+#include "abstraction/simulation_setup.h"
+#include "common/input_error.h"
+
+namespace tradeoff {
+
+const char* robot_model_name(RobotModel m) {
+  switch (m) {
+    case RobotModel::unicycle: return "unicycle";
+    case RobotModel::linear2d: return "linear2d";
+    case RobotModel::rover: return "rover";
+  }
+  return "?";
+}
+
+namespace {
+
+// FNV-1a over the file's bytes: a stable fingerprint for provenance, not a security hash.
+std::string fingerprint(const std::string& bytes) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : bytes) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+class Loader {
+ public:
+  explicit Loader(std::string source) : source_(std::move(source)) {}
+
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& field, const std::string& problem) const {
+    const int line = node.IsDefined() && node.Mark().line >= 0 ? node.Mark().line + 1 : 0;
+    throw InputError(source_, line, field, problem);
+  }
+
+  // Rejects keys not in `allowed` (typos must not be silently ignored).
+  void check_keys(const YAML::Node& map, const std::string& path, std::initializer_list<const char*> allowed) const {
+    if (!map.IsMap()) fail(map, path, "expected a mapping (key: value lines)");
+    for (const auto& kv : map) {
+      const std::string key = kv.first.as<std::string>();
+      bool ok = false;
+      for (const char* a : allowed) ok = ok || key == a;
+      if (!ok) {
+        std::string list;
+        for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
+        fail(kv.first, join(path, key), "unknown key; expected one of: " + list);
+      }
+    }
+  }
+
+  static std::string join(const std::string& path, const std::string& key) {
+    return path.empty() ? key : path + "." + key;
+  }
+
+  YAML::Node required(const YAML::Node& map, const std::string& path, const char* key) const {
+    const YAML::Node v = map[key];
+    if (!v.IsDefined() || v.IsNull()) fail(map, join(path, key), "missing (required)");
+    return v;
+  }
+
+  double number(const YAML::Node& v, const std::string& field) const {
+    if (!v.IsScalar()) fail(v, field, "expected a number");
+    const std::string text = v.Scalar();
+    double d;
+    try {
+      std::size_t used = 0;
+      d = std::stod(text, &used);
+      if (used != text.size()) throw std::invalid_argument("trailing");
+    } catch (...) {
+      // YAML's own spellings of infinity and NaN are read so that they can be refused clearly.
+      if (text == ".inf" || text == ".Inf" || text == "-.inf" || text == ".nan" || text == ".NaN")
+        fail(v, field, "expected a finite number, got " + text);
+      fail(v, field, "expected a number, got '" + text + "'");
+    }
+    if (!std::isfinite(d)) fail(v, field, "expected a finite number, got " + text);
+    return d;
+  }
+  double number_or(const YAML::Node& map, const std::string& path, const char* key, double dflt) const {
+    const YAML::Node v = map[key];
+    return v.IsDefined() && !v.IsNull() ? number(v, join(path, key)) : dflt;
+  }
+  double positive(const YAML::Node& v, const std::string& field) const {
+    const double d = number(v, field);
+    if (!(d > 0)) fail(v, field, "expected a positive number, got " + v.Scalar());
+    return d;
+  }
+  double positive_or(const YAML::Node& map, const std::string& path, const char* key, double dflt) const {
+    const YAML::Node v = map[key];
+    return v.IsDefined() && !v.IsNull() ? positive(v, join(path, key)) : dflt;
+  }
+  double non_negative_or(const YAML::Node& map, const std::string& path, const char* key, double dflt) const {
+    const YAML::Node v = map[key];
+    if (!v.IsDefined() || v.IsNull()) return dflt;
+    const double d = number(v, join(path, key));
+    if (d < 0) fail(v, join(path, key), "expected a number >= 0, got " + v.Scalar());
+    return d;
+  }
+  std::uint64_t count(const YAML::Node& v, const std::string& field, std::uint64_t max) const {
+    if (!v.IsScalar()) fail(v, field, "expected a positive integer");
+    const std::string text = v.Scalar();
+    if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos)
+      fail(v, field, "expected a positive integer, got '" + text + "'");
+    if (text.size() > 19) fail(v, field, "expected at most " + std::to_string(max) + ", got " + text);
+    const std::uint64_t n = std::stoull(text);
+    if (n == 0) fail(v, field, "expected a positive integer, got 0");
+    if (n > max) fail(v, field, "expected at most " + std::to_string(max) + ", got " + text);
+    return n;
+  }
+  std::string string(const YAML::Node& v, const std::string& field) const {
+    if (!v.IsScalar()) fail(v, field, "expected a string");
+    return v.Scalar();
+  }
+
+  Point2 point(const YAML::Node& v, const std::string& field) const {
+    if (!v.IsSequence() || v.size() != 2) fail(v, field, "expected a point [x_m, y_m]");
+    return Point2{number(v[0], field + "[0]"), number(v[1], field + "[1]")};
+  }
+
+  Polygon polygon(const YAML::Node& v, const std::string& field) const {
+    if (!v.IsSequence()) fail(v, field, "expected a polygon: a list of at least 3 points [x_m, y_m]");
+    Polygon poly;
+    for (std::size_t k = 0; k < v.size(); ++k)
+      poly.push_back(point(v[k], field + "[" + std::to_string(k) + "]"));
+    if (poly.size() < 3)
+      fail(v, field, "expected a polygon with at least 3 vertices, got " + std::to_string(poly.size()));
+    if (std::abs(doubled_area(poly)) < 1e-12) fail(v, field, "degenerate polygon (zero area)");
+    if (is_self_intersecting(poly)) fail(v, field, "self-intersecting polygon; expected a simple polygon");
+    return poly;
+  }
+
+  Sensor sensor(const YAML::Node& v, const std::string& path) const {
+    check_keys(v, path, {"sigma", "rate_hz"});
+    return Sensor{positive(required(v, path, "sigma"), path + ".sigma"),
+                  positive(required(v, path, "rate_hz"), path + ".rate_hz")};
+  }
+
+  Scenario load(const YAML::Node& root) const;
+
+ private:
+  std::string source_;
+};
+
+Scenario Loader::load(const YAML::Node& root) const {
+  if (!root.IsMap()) fail(root, "", "expected a scenario: a YAML mapping at the top level");
+  check_keys(root, "", {"name", "model", "dt_s", "process_noise", "sensors", "controller", "rover",
+                        "workspace", "trajectory", "localization_module", "power", "abstraction",
+                        "objectives"});
+  Scenario sc;
+  sc.name = root["name"].IsDefined() ? string(root["name"], "name")
+                                     : std::filesystem::path(source_).stem().string();
+
+  const YAML::Node model = required(root, "", "model");
+  const std::string m = string(model, "model");
+  if (m == "unicycle") sc.model = RobotModel::unicycle;
+  else if (m == "linear2d") sc.model = RobotModel::linear2d;
+  else if (m == "rover") sc.model = RobotModel::rover;
+  else fail(model, "model", "expected one of unicycle, linear2d, rover; got '" + m + "'");
+
+  const YAML::Node dt = required(root, "", "dt_s");
+  sc.dt_s = positive(dt, "dt_s");
+
+  const YAML::Node pn = required(root, "", "process_noise");
+  check_keys(pn, "process_noise", {"sigma_w"});
+  sc.sigma_w = positive(required(pn, "process_noise", "sigma_w"), "process_noise.sigma_w");
+
+  const YAML::Node sensors = required(root, "", "sensors");
+  check_keys(sensors, "sensors", {"odometry", "localization"});
+  sc.odometry = sensor(required(sensors, "sensors", "odometry"), "sensors.odometry");
+  sc.localization = sensor(required(sensors, "sensors", "localization"), "sensors.localization");
+  for (const auto& [s, key] : {std::pair{sc.odometry, "odometry"}, std::pair{sc.localization, "localization"}}) {
+    if (!(sc.dt_s < 1.0 / s.rate_hz))
+      fail(dt, "dt_s", "expected an integration step smaller than the " + std::string(key) +
+                           " sensor period (1/" + std::to_string(s.rate_hz) + " s)");
+  }
+
+  if (const YAML::Node c = root["controller"]; c.IsDefined()) {
+    check_keys(c, "controller", {"gains", "v_min_mps", "lqr", "eps_mean_m", "eps_var", "timeout_s", "reach_radius_m"});
+    ControllerParams& cp = sc.controller;
+    if (const YAML::Node g = c["gains"]; g.IsDefined()) {
+      check_keys(g, "controller.gains", {"k1", "k2", "k3", "k4"});
+      cp.k1 = positive_or(g, "controller.gains", "k1", cp.k1);
+      cp.k2 = positive_or(g, "controller.gains", "k2", cp.k2);
+      cp.k3 = positive_or(g, "controller.gains", "k3", cp.k3);
+      cp.k4 = positive_or(g, "controller.gains", "k4", cp.k4);
+    }
+    if (const YAML::Node l = c["lqr"]; l.IsDefined()) {
+      check_keys(l, "controller.lqr", {"q", "r"});
+      cp.lqr_q = positive_or(l, "controller.lqr", "q", cp.lqr_q);
+      cp.lqr_r = positive_or(l, "controller.lqr", "r", cp.lqr_r);
+    }
+    cp.v_min_mps = positive_or(c, "controller", "v_min_mps", cp.v_min_mps);
+    cp.eps_mean_m = positive_or(c, "controller", "eps_mean_m", cp.eps_mean_m);
+    cp.eps_var = positive_or(c, "controller", "eps_var", cp.eps_var);
+    cp.timeout_s = positive_or(c, "controller", "timeout_s", cp.timeout_s);
+    cp.reach_radius_m = positive_or(c, "controller", "reach_radius_m", cp.reach_radius_m);
+  }
+
+  if (const YAML::Node r = root["rover"]; r.IsDefined()) {
+    if (sc.model != RobotModel::rover) fail(r, "rover", "only allowed with model: rover");
+    check_keys(r, "rover", {"max_speed_mps", "max_turn_rate_radps", "max_accel_mps2", "footprint_length_m", "footprint_width_m"});
+    RoverLimits& rl = sc.rover;
+    rl.max_speed_mps = positive_or(r, "rover", "max_speed_mps", rl.max_speed_mps);
+    rl.max_turn_rate_radps = positive_or(r, "rover", "max_turn_rate_radps", rl.max_turn_rate_radps);
+    rl.max_accel_mps2 = positive_or(r, "rover", "max_accel_mps2", rl.max_accel_mps2);
+    rl.footprint_length_m = positive_or(r, "rover", "footprint_length_m", rl.footprint_length_m);
+    rl.footprint_width_m = positive_or(r, "rover", "footprint_width_m", rl.footprint_width_m);
+  }
+
+  const YAML::Node ws = required(root, "", "workspace");
+  check_keys(ws, "workspace", {"bounds", "obstacles", "target"});
+  const YAML::Node bounds = required(ws, "workspace", "bounds");
+  check_keys(bounds, "workspace.bounds", {"x_min_m", "x_max_m", "y_min_m", "y_max_m"});
+  Workspace& w = sc.workspace;
+  w.x_min_m = number(required(bounds, "workspace.bounds", "x_min_m"), "workspace.bounds.x_min_m");
+  w.x_max_m = number(required(bounds, "workspace.bounds", "x_max_m"), "workspace.bounds.x_max_m");
+  w.y_min_m = number(required(bounds, "workspace.bounds", "y_min_m"), "workspace.bounds.y_min_m");
+  w.y_max_m = number(required(bounds, "workspace.bounds", "y_max_m"), "workspace.bounds.y_max_m");
+  if (!(w.x_max_m > w.x_min_m)) fail(bounds, "workspace.bounds.x_max_m", "expected x_max_m > x_min_m");
+  if (!(w.y_max_m > w.y_min_m)) fail(bounds, "workspace.bounds.y_max_m", "expected y_max_m > y_min_m");
+  if ((w.x_max_m - w.x_min_m) * (w.y_max_m - w.y_min_m) > 1e6)
+    fail(bounds, "workspace.bounds", "expected a workspace of at most 10^6 m^2");
+  if (const YAML::Node obs = ws["obstacles"]; obs.IsDefined() && !obs.IsNull()) {
+    if (!obs.IsSequence()) fail(obs, "workspace.obstacles", "expected a list of obstacles");
+    for (std::size_t k = 0; k < obs.size(); ++k) {
+      const std::string path = "workspace.obstacles[" + std::to_string(k) + "]";
+      check_keys(obs[k], path, {"name", "polygon"});
+      w.obstacle_names.push_back(obs[k]["name"].IsDefined() ? string(obs[k]["name"], path + ".name")
+                                                            : "obstacle-" + std::to_string(k + 1));
+      w.obstacles.push_back(polygon(required(obs[k], path, "polygon"), path + ".polygon"));
+    }
+  }
+  const YAML::Node target = required(ws, "workspace", "target");
+  w.target = polygon(target, "workspace.target");
+
+  const YAML::Node tr = required(root, "", "trajectory");
+  check_keys(tr, "trajectory", {"initial_state", "waypoints"});
+  const YAML::Node init = required(tr, "trajectory", "initial_state");
+  const std::size_t dim = static_cast<std::size_t>(sc.state_dim());
+  if (!init.IsSequence() || init.size() != dim)
+    fail(init, "trajectory.initial_state",
+         sc.model == RobotModel::linear2d ? "expected [x1_m, x2_m] for model linear2d"
+                                          : "expected the full state [x1_m, x2_m, v_mps, theta_rad]");
+  for (std::size_t k = 0; k < dim; ++k)
+    sc.initial_state.push_back(number(init[k], "trajectory.initial_state[" + std::to_string(k) + "]"));
+  const YAML::Node wps = required(tr, "trajectory", "waypoints");
+  if (!wps.IsSequence() || wps.size() == 0)
+    fail(wps, "trajectory.waypoints", "expected a non-empty list of waypoints [x_m, y_m]");
+  if (wps.size() > 2000) fail(wps, "trajectory.waypoints", "expected at most 2000 waypoints");
+  for (std::size_t k = 0; k < wps.size(); ++k)
+    sc.waypoints.push_back(point(wps[k], "trajectory.waypoints[" + std::to_string(k) + "]"));
+
+  const YAML::Node lm = required(root, "", "localization_module");
+  check_keys(lm, "localization_module", {"boot_time_s", "boot_energy_j", "on_power_w"});
+  sc.localization_module.boot_time_s = positive(required(lm, "localization_module", "boot_time_s"), "localization_module.boot_time_s");
+  sc.localization_module.boot_energy_j = non_negative_or(lm, "localization_module", "boot_energy_j", 0.0);
+  if (!lm["boot_energy_j"].IsDefined()) fail(lm, "localization_module.boot_energy_j", "missing (required)");
+  sc.localization_module.on_power_w = non_negative_or(lm, "localization_module", "on_power_w", 0.0);
+  if (!lm["on_power_w"].IsDefined()) fail(lm, "localization_module.on_power_w", "missing (required)");
+
+  const YAML::Node pw = required(root, "", "power");
+  check_keys(pw, "power", {"base_w"});
+  sc.base_power_w = non_negative_or(pw, "power", "base_w", 0.0);
+  if (!pw["base_w"].IsDefined()) fail(pw, "power.base_w", "missing (required)");
+
+  if (const YAML::Node ab = root["abstraction"]; ab.IsDefined()) {
+    check_keys(ab, "abstraction", {"particles", "seed"});
+    if (ab["particles"].IsDefined()) sc.particles = count(ab["particles"], "abstraction.particles", 0xffffffffull);
+    if (ab["seed"].IsDefined()) {
+      const YAML::Node s = ab["seed"];
+      if (!s.IsScalar() || s.Scalar().empty() || s.Scalar().find_first_not_of("0123456789") != std::string::npos ||
+          s.Scalar().size() > 19)
+        fail(s, "abstraction.seed", "expected a non-negative integer below 10^19");
+      sc.seed = std::stoull(s.Scalar());
+    }
+  }
+
+  if (const YAML::Node ob = root["objectives"]; ob.IsDefined()) {
+    if (!ob.IsSequence()) fail(ob, "objectives", "expected a list such as [P_targ, P_coll, E_energy]");
+    std::set<std::string> seen;
+    for (std::size_t k = 0; k < ob.size(); ++k) {
+      const std::string name = string(ob[k], "objectives[" + std::to_string(k) + "]");
+      if (name != "P_targ" && name != "P_coll" && name != "E_energy" && name != "E_energy_loc" && name != "E_duration")
+        fail(ob[k], "objectives[" + std::to_string(k) + "]",
+             "expected one of P_targ, P_coll, E_energy, E_energy_loc, E_duration; got '" + name + "'");
+      if (!seen.insert(name).second) fail(ob[k], "objectives[" + std::to_string(k) + "]", "duplicate objective " + name);
+      sc.objectives.push_back(name);
+    }
+    if (sc.objectives.size() < 2 || sc.objectives.size() > 4)
+      fail(ob, "objectives", "expected 2 to 4 objectives, got " + std::to_string(sc.objectives.size()));
+  }
+
+  // Geometry consistency: the trajectory must make sense in the workspace.
+  const CollisionMap coll(sc.workspace, robot_radius_m(sc), 0.25);
+  const YAML::Node init_node = tr["initial_state"];
+  if (coll.clearance(sc.initial_state[0], sc.initial_state[1]) < 0)
+    fail(init_node, "trajectory.initial_state", "the initial position collides (inside an obstacle or outside the bounds)");
+  for (std::size_t k = 0; k < sc.waypoints.size(); ++k) {
+    const Point2 p = sc.waypoints[k];
+    if (coll.clearance(p.x_m, p.y_m) < 0)
+      fail(wps[k], "trajectory.waypoints[" + std::to_string(k) + "]",
+           "waypoint collides: inside an obstacle (inflated by the robot's radius for the rover) or outside the bounds");
+  }
+  if (!point_in_polygon(w.target, sc.waypoints.back().x_m, sc.waypoints.back().y_m))
+    fail(target, "workspace.target", "expected the target polygon to contain the last waypoint");
+  return sc;
+}
+
+}  // namespace
+
+Scenario load_scenario_text(const std::string& text, const std::string& source_name) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(source_name, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "YAML syntax error: " + e.msg);
+  }
+  Loader loader(source_name);
+  Scenario sc;
+  try {
+    sc = loader.load(root);
+  } catch (const YAML::Exception& e) {
+    throw InputError(source_name, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "unexpected YAML structure: " + e.msg);
+  }
+  sc.source_path = source_name;
+  sc.source_hash = fingerprint(text);
+  return sc;
+}
+
+Scenario load_scenario(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 0, "", "cannot open the scenario file (does it exist?)");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return load_scenario_text(ss.str(), path);
+}
+
+}  // namespace tradeoff

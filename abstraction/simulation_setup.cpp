@@ -1,0 +1,26 @@
+#include "abstraction/simulation_setup.h"
+
+#include <cmath>
+
+namespace tradeoff {
+
+int period_steps(double rate_hz, double dt_s) {
+  return std::max(1, static_cast<int>(std::lround(1.0 / (rate_hz * dt_s))));
+}
+
+double robot_radius_m(const Scenario& sc) {
+  if (sc.model != RobotModel::rover) return 0.0;
+  return 0.5 * std::hypot(sc.rover.footprint_length_m, sc.rover.footprint_width_m);
+}
+
+SimulationSetup::SimulationSetup(const Scenario& sc)
+    : dynamics(sc),
+      collision(sc.workspace, robot_radius_m(sc)),
+      sensors{sc.odometry.sigma, sc.localization.sigma, period_steps(sc.odometry.rate_hz, sc.dt_s),
+              period_steps(sc.localization.rate_hz, sc.dt_s)},
+      simulator(dynamics, collision, sensors, sc.controller.eps_mean_m, sc.controller.eps_var,
+                static_cast<int>(std::lround(sc.controller.timeout_s / sc.dt_s))),
+      chain(compute_nominal_chain(sc, dynamics, sensors)),
+      boot_steps(static_cast<int>(std::lround(sc.localization_module.boot_time_s / sc.dt_s))) {}
+
+}  // namespace tradeoff

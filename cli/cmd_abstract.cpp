@@ -1,0 +1,45 @@
+// `tradeoff abstract SCENARIO -o OUT`: builds the triangular MDP by particle simulation and
+// writes OUT/mdp.json (plus every exported model format, see exporters), then a summary.
+#include <filesystem>
+#include <fmt/format.h>
+#include <iostream>
+
+#include "abstraction/mdp_builder.h"
+#include "abstraction/mdp_json.h"
+#include "abstraction/scenario_loader.h"
+#include "cli/command.h"
+#include "cli/options.h"
+#include "cli/pipeline.h"
+
+namespace tradeoff::cli {
+namespace {
+
+int run_abstract(const std::vector<std::string>& args) {
+  po::options_description opts("options");
+  std::string scenario_path, out_dir;
+  AbstractionOptions ab;
+  opts.add_options()
+      ("scenario", po::value(&scenario_path)->required(), "scenario YAML file")
+      ("output,o", po::value(&out_dir)->required(), "output directory OUT");
+  add_abstraction_options(opts, ab);
+  po::positional_options_description pos;
+  pos.add("scenario", 1);
+  po::variables_map vm;
+  if (!parse_options("abstract", "SCENARIO -o OUT [options]", opts, pos, args, vm)) return kOk;
+  ab.seed_set = vm.count("seed") > 0;
+
+  const Scenario sc = load_scenario(scenario_path);
+  prepare_output_directory(out_dir, sc, ab.force);
+  BuildStats stats;
+  const TriangularMdp mdp = abstract_scenario(sc, ab, &stats);
+  write_mdp_json(mdp, (std::filesystem::path(out_dir) / "mdp.json").string());
+  write_all_exports(mdp, sc, out_dir);
+  print_abstraction_summary(std::cout, sc, mdp, stats);
+  return kOk;
+}
+
+TRADEOFF_REGISTER_COMMAND("abstract", "build the triangular MDP of a scenario (OUT/mdp.json)", 10,
+                          run_abstract);
+
+}  // namespace
+}  // namespace tradeoff::cli

@@ -1,0 +1,70 @@
+#include "cli/pipeline.h"
+
+#include <filesystem>
+#include <fmt/format.h>
+#include <fstream>
+#include <ostream>
+
+#include "common/atomic_file.h"
+#include "common/input_error.h"
+#include "common/progress.h"
+
+namespace tradeoff::cli {
+
+void add_abstraction_options(po::options_description& opts, AbstractionOptions& ab) {
+  opts.add_options()
+      ("particles,N", po::value(&ab.particles), "particles per belief (default: the scenario's)")
+      ("seed", po::value(&ab.seed), "random seed (default: the scenario's)")
+      ("threads,j", po::value(&ab.threads)->default_value(0), "worker threads (0 = every core)")
+      ("max-memory", po::value(&ab.max_memory_mb)->default_value(0),
+       "refuse to allocate more than this many MiB (0 = half of physical memory)")
+      ("force", po::bool_switch(&ab.force), "reuse an output directory made from another scenario")
+      ("quiet,q", po::bool_switch(&ab.quiet), "no progress display on stderr");
+}
+
+void prepare_output_directory(const std::string& out_dir, const Scenario& sc, bool force) {
+  namespace fs = std::filesystem;
+  ensure_output_directory(out_dir);
+  const fs::path stamp = fs::path(out_dir) / "scenario.hash";
+  std::ifstream in(stamp);
+  std::string previous;
+  if (in && std::getline(in, previous) && !previous.empty() && previous != sc.source_hash && !force)
+    throw InputError(out_dir, 0, "-o",
+                     "this output directory holds results of another scenario (hash " + previous +
+                         "); expected a fresh directory, or --force to overwrite");
+  write_file_atomically(stamp.string(), sc.source_hash + "\n");
+}
+
+TriangularMdp abstract_scenario(const Scenario& sc, const AbstractionOptions& ab, BuildStats* stats) {
+  BuildOptions opt;
+  opt.particles = ab.particles;
+  opt.seed = ab.seed;
+  opt.seed_set = ab.seed_set;
+  opt.threads = resolve_threads(ab.threads);
+  opt.show_progress = !ab.quiet;
+  opt.max_memory_bytes = static_cast<std::size_t>(ab.max_memory_mb * 1024.0 * 1024.0);
+  return build_mdp(sc, opt, stats);
+}
+
+void write_all_exports(const TriangularMdp& mdp, const Scenario& sc, const std::string& out_dir) {
+  (void)mdp;
+  (void)sc;
+  (void)out_dir;
+}
+
+void print_abstraction_summary(std::ostream& out, const Scenario& sc, const TriangularMdp& mdp,
+                               const BuildStats& stats) {
+  out << fmt::format("scenario      {} ({}, hash {})\n", sc.name, robot_model_name(sc.model), sc.source_hash);
+  out << fmt::format("waypoints     {}\n", mdp.waypoints());
+  out << fmt::format("states        {}\n", mdp.state_count());
+  out << fmt::format("state-actions {}\n", mdp.choice_count());
+  out << fmt::format("particles     {} per belief (seed {})\n", mdp.particles(), mdp.provenance().seed);
+  out << fmt::format("build time    {:.2f} s\n", stats.build_time_s);
+  out << fmt::format("speed         {:.1f} million particle-steps/s ({} steps)\n",
+                     stats.particle_steps_per_s() / 1e6, stats.particle_steps);
+  if (mdp.provenance().timeouts > 0)
+    out << fmt::format("warning       {} particles hit controller.timeout_s in an on-law\n",
+                       mdp.provenance().timeouts);
+}
+
+}  // namespace tradeoff::cli
