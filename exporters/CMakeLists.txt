@@ -1,3 +1,6 @@
-# Filled in by the exporters work; an empty interface library until then.
-add_library(tradeoff_exporters INTERFACE)
-target_link_libraries(tradeoff_exporters INTERFACE tradeoff_abstraction)
+# Exporters: the MDP as PRISM / PRISM-games models and properties, PRISM explicit files (and
+# their reader), and DOT drawings. Formats are described in docs/exporters.md.
+file(GLOB TRADEOFF_EXPORTERS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+tradeoff_library(tradeoff_exporters
+  SOURCES ${TRADEOFF_EXPORTERS_SOURCES}
+  DEPS tradeoff_abstraction tradeoff_common)

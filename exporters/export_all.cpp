@@ -1,0 +1,99 @@
+#include "exporters/export_all.h"
+
+#include <filesystem>
+#include <sstream>
+
+#include "common/input_error.h"
+#include "exporters/explicit_writer.h"
+#include "exporters/prism_model_writer.h"
+
+namespace tradeoff::exporters {
+
+ExportFormats ExportFormats::all() {
+  ExportFormats f;
+  f.prism = f.props = f.games = f.explicit_files = f.dot = true;
+  f.dot_only_if_small = true;
+  return f;
+}
+
+ExportFormats ExportFormats::parse(const std::string& list, const std::string& option) {
+  ExportFormats f;
+  std::stringstream ss(list);
+  bool any = false;
+  for (std::string item; std::getline(ss, item, ',');) {
+    if (item.empty()) continue;
+    any = true;
+    if (item == "all") {
+      const bool dot = f.dot;
+      f = all();
+      if (dot) f.dot_only_if_small = false;  // "all,dot": the drawing was asked for explicitly
+    } else if (item == "prism") {
+      f.prism = true;
+    } else if (item == "props") {
+      f.props = true;
+    } else if (item == "games") {
+      f.games = true;
+    } else if (item == "explicit") {
+      f.explicit_files = true;
+    } else if (item == "dot") {
+      f.dot = true;
+      f.dot_only_if_small = false;
+    } else {
+      throw InputError("command line", 0, option,
+                       "unknown format \"" + item + "\" (expected prism, props, games, explicit, dot or all)");
+    }
+  }
+  if (!any) throw InputError("command line", 0, option, "no format given (expected e.g. all or prism,props)");
+  return f;
+}
+
+bool has_duration_objective(const std::vector<std::string>& objectives) {
+  for (const std::string& o : objectives)
+    if (o == "E_duration" || o == "duration") return true;
+  return false;
+}
+
+ExportResult export_all(const TriangularMdp& mdp, const std::string& out_dir,
+                        const ExportFormats& formats, const ExportOptions& options) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  if (ec) throw InputError(out_dir, 0, "-o", "cannot create the output directory: " + ec.message());
+  const std::string problem = mdp.check();
+  if (!problem.empty()) throw InputError(out_dir, 0, "", "refusing to export an inconsistent MDP: " + problem);
+
+  ExportResult result;
+  auto path = [&](const std::string& file) { return (fs::path(out_dir) / file).string(); };
+  // Refuse the drawing before writing anything, so a failing command leaves no partial output.
+  bool dot = formats.dot;
+  if (dot && dot_too_large(mdp, options.dot)) {
+    if (!formats.dot_only_if_small) write_dot(mdp, path("model.dot"), options.dot);  // throws
+    dot = false;
+    result.notes.push_back("model.dot not written: the MDP has " + std::to_string(mdp.state_count()) +
+                           " states (more than " + std::to_string(options.dot.max_states) +
+                           "); use 'tradeoff export --format dot --force' to draw it anyway");
+  }
+  if (formats.prism) {
+    write_prism_model(mdp, path("model.prism"), PrismModelType::mdp);
+    result.files.push_back(path("model.prism"));
+  }
+  if (formats.props) {
+    write_prism_props(mdp, path("model.props"), options.properties);
+    result.files.push_back(path("model.props"));
+  }
+  if (formats.games) {
+    write_prism_model(mdp, path("model-games.prism"), PrismModelType::smg);
+    write_games_props(mdp, path("model-games.props"), options.properties);
+    result.files.push_back(path("model-games.prism"));
+    result.files.push_back(path("model-games.props"));
+  }
+  if (formats.explicit_files)
+    for (const std::string& f : write_explicit_files(mdp, path("model"))) result.files.push_back(f);
+  if (dot) {
+    write_dot(mdp, path("model.dot"), options.dot);
+    result.files.push_back(path("model.dot"));
+  }
+  return result;
+}
+
+}  // namespace tradeoff::exporters

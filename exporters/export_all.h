@@ -1,0 +1,48 @@
+// One call that writes every requested export of an MDP into an output directory (model.prism,
+// model.props, model-games.prism, model-games.props, model.tra/.sta/.lab, model-*.trew,
+// model.dot). Used by `tradeoff export`, and by `abstract` / `run`, which write all formats.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "abstraction/triangular_mdp.h"
+#include "exporters/dot_writer.h"
+#include "exporters/prism_props_writer.h"
+
+namespace tradeoff::exporters {
+
+struct ExportFormats {
+  bool prism = false;           // model.prism (mdp)
+  bool props = false;           // model.props
+  bool games = false;           // model-games.prism (smg) + model-games.props
+  bool explicit_files = false;  // model.tra, model.sta, model.lab, model-<reward>.trew
+  bool dot = false;             // model.dot (small models only)
+  // With `all`, a model too large to draw skips model.dot with a note instead of failing.
+  bool dot_only_if_small = false;
+
+  static ExportFormats all();
+  // "prism,props,games,explicit,dot" or "all"; throws InputError (field `option`) on unknown names.
+  static ExportFormats parse(const std::string& list, const std::string& option = "--format");
+};
+
+struct ExportOptions {
+  PropertyOptions properties;  // set duration_objective when E_duration is an objective
+  DotOptions dot;
+};
+
+struct ExportResult {
+  std::vector<std::string> files;  // paths written, in writing order
+  std::vector<std::string> notes;  // for the user, e.g. why model.dot was skipped
+};
+
+// True if the objective names (as in scenarios: E_energy, P_targ, P_coll, E_duration) include
+// the duration; "duration" alone is accepted too.
+bool has_duration_objective(const std::vector<std::string>& objectives);
+
+// Creates `out_dir` if needed; every file is written atomically.
+ExportResult export_all(const TriangularMdp& mdp, const std::string& out_dir,
+                        const ExportFormats& formats = ExportFormats::all(),
+                        const ExportOptions& options = {});
+
+}  // namespace tradeoff::exporters

@@ -1,0 +1,29 @@
+// Writes the MDP as a PRISM model a person can read and load in the PRISM GUI: one variable s
+// (the state index, so PRISM's state indices equal ours), a comment naming s_i^j above each
+// state's commands, k/N probabilities, labels "coll"/"targ"/"free" and the reward structures.
+// The same text as a one-player PRISM-games `smg` (player "robot") with PrismModelType::smg.
+#pragma once
+
+#include <iosfwd>
+#include <string>
+
+#include "abstraction/triangular_mdp.h"
+
+namespace tradeoff::exporters {
+
+enum class PrismModelType { mdp, smg };
+
+// Reward structures of the model: "energy" [J], "energy_loc" [J], "duration" [s] per
+// state-action pair, and the one-shot "targ_r", "coll_r": 1 on the single step out of targ
+// (coll) into an extra state SINK, which exists only in the PRISM model (not in the MDP nor in
+// the explicit files) so that these totals equal P_targ and P_coll.
+void write_prism_model(const TriangularMdp& mdp, std::ostream& out,
+                       PrismModelType type = PrismModelType::mdp);
+void write_prism_model(const TriangularMdp& mdp, const std::string& path,
+                       PrismModelType type = PrismModelType::mdp);  // atomic
+
+// The PRISM model has one more state than the MDP (SINK) when some absorbing state has a
+// self-loop; SINK's index is then mdp.state_count().
+bool prism_model_has_sink(const TriangularMdp& mdp);
+
+}  // namespace tradeoff::exporters

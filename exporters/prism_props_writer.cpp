@@ -1,0 +1,112 @@
+#include "exporters/prism_props_writer.h"
+
+#include <ostream>
+
+#include "common/atomic_file.h"
+#include "exporters/text_format.h"
+
+namespace tradeoff::exporters {
+namespace {
+
+void provenance(const TriangularMdp& mdp, std::ostream& out) {
+  for (const std::string& line : provenance_lines(mdp)) out << "//   " << line << "\n";
+}
+
+// Numbered properties: PRISM's -prop N counts properties in file order, so the comment shows N.
+class PropList {
+ public:
+  explicit PropList(std::ostream& out) : out_(out) {}
+  void add(const std::string& comment, const std::string& property) {
+    out_ << "\n// " << ++n_ << ": " << comment << "\n" << property << "\n";
+  }
+
+ private:
+  std::ostream& out_;
+  int n_ = 0;
+};
+
+}  // namespace
+
+void write_prism_props(const TriangularMdp& mdp, std::ostream& out, const PropertyOptions& o) {
+  const std::string pt = format_double(o.p_targ_min), pc = format_double(o.p_coll_max);
+  out << "// PRISM properties for model.prism: open both in the PRISM GUI, or run\n"
+         "//   prism model.prism model.props -prop N        (N = the number in the comment)\n";
+  provenance(mdp, out);
+  out << "// Objectives: E_energy = R{\"energy\"} [ C ] in J (E_duration = R{\"duration\"} in s),\n"
+         "// P_targ = P [ F \"targ\" ], P_coll = P [ F \"coll\" ]. Multi-objective queries run on the\n"
+         "// sparse engine (PRISM switches to it); Pareto curves take two objectives at most, so the\n"
+         "// paper's 3-objective front is in model-games.props. R{..}min=? [ C ] alone is not\n"
+         "// supported on MDPs: single reward objectives are written as multi(...) of one objective.\n";
+  PropList p(out);
+  p.add("Pareto curve, E_energy (min) vs P_targ (max); the GUI draws it",
+        "multi(R{\"energy\"}min=? [ C ], Pmax=? [ F \"targ\" ])");
+  p.add("Pareto curve, E_energy (min) vs P_coll (min)",
+        "multi(R{\"energy\"}min=? [ C ], Pmin=? [ F \"coll\" ])");
+  p.add("Pareto curve, P_targ (max) vs P_coll (min)",
+        "multi(Pmax=? [ F \"targ\" ], Pmin=? [ F \"coll\" ])");
+  p.add("minimum E_energy [J] with P_targ >= " + pt + " and P_coll <= " + pc +
+            " (NaN: no schedule achieves both)",
+        "multi(R{\"energy\"}min=? [ C ], P>=" + pt + " [ F \"targ\" ], P<=" + pc + " [ F \"coll\" ])");
+  p.add("the same with the one-shot rewards; with -lp -exportadv its strategy uses the model's\n"
+        "// state indices (P objectives give indices of a product model instead)",
+        "multi(R{\"energy\"}min=? [ C ], R{\"targ_r\"}>=" + pt + " [ C ], R{\"coll_r\"}<=" + pc + " [ C ])");
+  p.add("maximum P_targ", "Pmax=? [ F \"targ\" ]");
+  p.add("minimum P_coll", "Pmin=? [ F \"coll\" ]");
+  p.add("minimum E_energy [J], whatever the outcome", "multi(R{\"energy\"}min=? [ C ])");
+  p.add("minimum expected localization energy E_energy_loc [J]", "multi(R{\"energy_loc\"}min=? [ C ])");
+  if (o.duration_objective) {
+    p.add("minimum E_duration [s]", "multi(R{\"duration\"}min=? [ C ])");
+    p.add("Pareto curve, E_energy (min) vs E_duration (min)",
+          "multi(R{\"energy\"}min=? [ C ], R{\"duration\"}min=? [ C ])");
+    p.add("minimum E_energy [J] with P_targ >= " + pt + " and P_coll <= " + pc +
+              ", and E_duration [s] as second objective: a Pareto curve",
+          "multi(R{\"energy\"}min=? [ C ], R{\"duration\"}min=? [ C ], P>=" + pt + " [ F \"targ\" ], P<=" +
+              pc + " [ F \"coll\" ])");
+  }
+}
+
+void write_games_props(const TriangularMdp& mdp, std::ostream& out, const PropertyOptions& o) {
+  const std::string pt = format_double(o.p_targ_min), pc = format_double(o.p_coll_max);
+  out << "// PRISM-games properties for model-games.prism. Pareto sets: run\n"
+         "//   prism model-games.prism model-games.props -prop N -pareto -paretoepsilon 0\n"
+         "// and read the block after \"Resulting Pareto set:\" ([...] vertices, r:[...] rays, values\n"
+         "// in the order of the objectives in the property). With -pareto the bounds e, x, c, d are\n"
+         "// ignored; without it a property asks whether those bounds are achievable.\n"
+         "// P_targ and P_coll are the one-shot rewards \"targ_r\" and \"coll_r\" (PRISM-games does not\n"
+         "// mix P and R objectives); E_energy in J, E_duration in s.\n";
+  provenance(mdp, out);
+  out << "\nconst double e = 0;  // bound on E_energy [J]\n"
+         "const double x = 0;  // bound on P_targ (at least)\n"
+         "const double c = 0;  // bound on P_coll (at most)\n";
+  if (o.duration_objective) out << "const double d = 0;  // bound on E_duration [s]\n";
+  PropList p(out);
+  p.add("3-objective Pareto set: E_energy (min), P_targ (max), P_coll (min), the paper's front",
+        "<<robot>> (R{\"energy\"}<=e [ C ] & R{\"targ_r\"}>=x [ C ] & R{\"coll_r\"}<=c [ C ])");
+  if (o.duration_objective)
+    p.add("4-objective Pareto set: E_energy (min), E_duration (min), P_targ (max), P_coll (min),\n"
+          "// the hardware case's front",
+          "<<robot>> (R{\"energy\"}<=e [ C ] & R{\"duration\"}<=d [ C ] & R{\"targ_r\"}>=x [ C ] & "
+          "R{\"coll_r\"}<=c [ C ])");
+  p.add("2-objective Pareto set: E_energy (min) vs P_targ (max)",
+        "<<robot>> (R{\"energy\"}<=e [ C ] & R{\"targ_r\"}>=x [ C ])");
+  p.add("2-objective Pareto set: E_energy (min) vs P_coll (min)",
+        "<<robot>> (R{\"energy\"}<=e [ C ] & R{\"coll_r\"}<=c [ C ])");
+  p.add("achievability (true/false, run without -pareto): P_targ >= " + pt + " and P_coll <= " + pc,
+        "<<robot>> (R{\"targ_r\"}>=" + pt + " [ C ] & R{\"coll_r\"}<=" + pc + " [ C ])");
+  p.add("single-objective check: maximum P_targ (equals property 6 of model.props)",
+        "<<robot>> Pmax=? [ F \"targ\" ]");
+}
+
+void write_prism_props(const TriangularMdp& mdp, const std::string& path, const PropertyOptions& o) {
+  AtomicFile f(path);
+  write_prism_props(mdp, f.stream(), o);
+  f.commit();
+}
+
+void write_games_props(const TriangularMdp& mdp, const std::string& path, const PropertyOptions& o) {
+  AtomicFile f(path);
+  write_games_props(mdp, f.stream(), o);
+  f.commit();
+}
+
+}  // namespace tradeoff::exporters

@@ -1,0 +1,70 @@
+#include "exporters/export_all.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "common/input_error.h"
+#include "golden_files.h"
+#include "sample_mdp.h"
+
+namespace tradeoff::exporters {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+TEST(ExportFormats, ParsesListsAndAll) {
+  const ExportFormats f = ExportFormats::parse("prism,explicit");
+  EXPECT_TRUE(f.prism);
+  EXPECT_TRUE(f.explicit_files);
+  EXPECT_FALSE(f.props || f.games || f.dot);
+  const ExportFormats a = ExportFormats::parse("all");
+  EXPECT_TRUE(a.prism && a.props && a.games && a.explicit_files && a.dot && a.dot_only_if_small);
+  EXPECT_FALSE(ExportFormats::parse("dot").dot_only_if_small);
+  EXPECT_THAT([] { ExportFormats::parse("prism,storm"); },
+              ::testing::ThrowsMessage<InputError>(HasSubstr("unknown format \"storm\"")));
+  EXPECT_THAT([] { ExportFormats::parse(""); }, ::testing::Throws<InputError>());
+}
+
+TEST(ExportAll, WritesEveryFormatAndTheSameBytesAsTheSingleWriters) {
+  const std::string dir = test::temp_dir("all") + "/out/nested";
+  const ExportResult r = export_all(test::small_mdp(), dir);
+  const std::vector<std::string> names = {"model.prism", "model.props", "model-games.prism", "model-games.props",
+                                          "model.tra", "model.sta", "model.lab", "model-energy.trew",
+                                          "model-energy_loc.trew", "model-duration.trew", "model.dot"};
+  ASSERT_EQ(r.files.size(), names.size());
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    EXPECT_EQ(fs::path(r.files[k]).filename().string(), names[k]);
+    test::expect_golden("small", names[k], test::read_file(r.files[k]));
+  }
+  EXPECT_TRUE(r.notes.empty());
+}
+
+TEST(ExportAll, SkipsTheDrawingOfALargeModelWithANoteButRefusesWhenAskedForIt) {
+  TriangularMdp big(20, 10);
+  for (int i = 0; i < 20; ++i)
+    for (int j = 0; j <= i; ++j)
+      big.state(big.decision_state(i, j)).choices = {
+          test::make_choice(Action::off, {{big.coll(), 10}}, 0, 0, 0, 10)};
+  for (int j = 0; j <= 20; ++j)
+    big.state(big.decision_state(20, j)).choices = {test::make_choice(Action::end, {{big.free(), 10}}, 0, 0, 0, 10)};
+  const std::string dir = test::temp_dir("big");
+  const ExportResult r = export_all(big, dir);
+  EXPECT_FALSE(fs::exists(dir + "/model.dot"));
+  ASSERT_EQ(r.notes.size(), 1u);
+  EXPECT_THAT(r.notes[0], HasSubstr("model.dot not written: the MDP has 234 states"));
+  const std::string dir2 = test::temp_dir("big2");
+  EXPECT_THAT([&] { export_all(big, dir2, ExportFormats::parse("prism,dot")); },
+              ::testing::ThrowsMessage<InputError>(HasSubstr("pass --force")));
+  EXPECT_FALSE(fs::exists(dir2 + "/model.prism"));  // refused before writing anything
+}
+
+TEST(ExportAll, DurationObjectiveFromObjectiveNames) {
+  EXPECT_TRUE(has_duration_objective({"E_energy", "P_targ", "P_coll", "E_duration"}));
+  EXPECT_FALSE(has_duration_objective({"E_energy", "P_targ", "P_coll"}));
+}
+
+}  // namespace
+}  // namespace tradeoff::exporters
