@@ -44,6 +44,9 @@ class CompiledMdp {
   std::uint32_t choice_state(std::uint32_t c) const { return choice_state_[c]; }
   std::uint32_t local_index(std::uint32_t c) const { return c - choice_begin_[choice_state_[c]]; }
 
+  const double* energy_data() const { return energy_j_.data(); }
+  const double* energy_loc_data() const { return energy_loc_j_.data(); }
+  const double* duration_data() const { return duration_s_.data(); }
   const std::vector<double>& trans_probabilities() const { return trans_p_; }
   const std::vector<std::uint32_t>& trans_targets() const { return trans_target_; }
 

@@ -9,6 +9,8 @@
 #include <sstream>
 #include <stdexcept>
 #include <thread>
+#include <cstdio>
+#include <cstdlib>
 
 #include "solver/compiled_mdp.h"
 #include "solver/convex_hull.h"
@@ -19,10 +21,39 @@
 namespace tradeoff {
 namespace {
 
+// Choices by position, packed with `bits` bits per state (1 when no state has more than two
+// choices, as in the triangular MDPs), so that keeping every candidate's schedule costs
+// |S| / 8 bytes each instead of |S|.
+class PackedChoices {
+ public:
+  PackedChoices() = default;
+  PackedChoices(const std::vector<std::uint8_t>& choice, int bits) : bits_(bits), n_(choice.size()) {
+    data_.assign((n_ * bits_ + 63) / 64, 0);
+    for (std::size_t p = 0; p < n_; ++p) {
+      const std::size_t bit = p * bits_;
+      data_[bit / 64] |= static_cast<std::uint64_t>(choice[p]) << (bit % 64);
+    }
+  }
+  std::vector<std::uint8_t> unpack() const {
+    std::vector<std::uint8_t> out(n_);
+    const std::uint64_t mask = (1ull << bits_) - 1;
+    for (std::size_t p = 0; p < n_; ++p) {
+      const std::size_t bit = p * bits_;
+      out[p] = static_cast<std::uint8_t>((data_[bit / 64] >> (bit % 64)) & mask);
+    }
+    return out;
+  }
+
+ private:
+  int bits_ = 8;  // 1, 2, 4 or 8: a power of two, so a value never straddles two words
+  std::size_t n_ = 0;
+  std::vector<std::uint64_t> data_;
+};
+
 struct Candidate {
   ObjectiveValues values;
-  std::vector<std::uint8_t> choice;  // by position
-  std::vector<double> z;             // normalized costs
+  PackedChoices choice;   // by position
+  std::vector<double> z;  // normalized costs
 };
 
 struct FacetQuery {
@@ -31,6 +62,7 @@ struct FacetQuery {
   std::vector<std::uint32_t> key;
   Candidate found;
   bool beyond = false;
+  bool skipped = false;  // not queried: a point found in the same round lies beyond it
 };
 
 // The truncation value of the box trick below; normalized costs lie in [0, 1].
@@ -39,7 +71,11 @@ constexpr double kBox = 2.0;
 class FrontBuilder {
  public:
   FrontBuilder(const CompiledMdp& m, const std::vector<Objective>& objectives, const ParetoOptions& o)
-      : m_(m), obj_(objectives), d_(static_cast<int>(objectives.size())), opt_(o) {}
+      : m_(m), obj_(objectives), d_(static_cast<int>(objectives.size())), opt_(o) {
+    std::uint32_t most = 1;
+    for (std::uint32_t p = 0; p < m.state_count(); ++p) most = std::max(most, m.choice_end(p) - m.choice_begin(p));
+    bits_ = most <= 2 ? 1 : most <= 4 ? 2 : most <= 16 ? 4 : 8;
+  }
 
   ParetoFront run() {
     const auto t0 = std::chrono::steady_clock::now();
@@ -70,17 +106,21 @@ class FrontBuilder {
       hull_real_vertices = lower_hull(queries, proven);
       if (queries.empty()) break;
       run_queries(queries);
-      bool added = false;
-      for (FacetQuery& q : queries) {
-        if (q.beyond && candidates_.size() < opt_.max_vertices)
-          added = add_candidate(std::move(q.found)) || added;
-        else if (!q.beyond)
-          proven.insert(q.key);
+      if (std::getenv("TRADEOFF_SOLVER_DEBUG")) {
+        std::size_t b = 0, sk = 0;
+        for (auto& q : queries) { b += q.beyond; sk += q.skipped; }
+        std::fprintf(stderr, "round %zu: points %zu, queries %zu, beyond %zu, skipped %zu\n", stats_.hull_rounds, candidates_.size(), queries.size(), b, sk);
       }
-      if (!added) {
-        // Every query either proved its facet or hit the vertex cap.
-        stats_.complete = candidates_.size() < opt_.max_vertices;
-        if (!stats_.complete) break;
+      for (FacetQuery& q : queries) {
+        if (q.skipped) continue;
+        // A point beyond the facet but within the tolerance of a known point proves it too.
+        if (!q.beyond || !add_candidate(std::move(q.found))) proven.insert(q.key);
+      }
+      // Each round adds a point or proves a facet (the first query is never skipped), so
+      // this terminates; the cap only guards against pathological inputs.
+      if (candidates_.size() >= opt_.max_vertices) {
+        stats_.complete = false;
+        break;
       }
     }
     stats_.candidate_points = candidates_.size();
@@ -102,7 +142,7 @@ class FrontBuilder {
     for (std::uint32_t c : keep) {
       ParetoVertex v;
       v.values = candidates_[c].values;
-      v.choice = to_states(m_, candidates_[c].choice);
+      v.choice = to_states(m_, candidates_[c].choice.unpack());
       front.vertices.push_back(std::move(v));
     }
     std::sort(front.vertices.begin(), front.vertices.end(),
@@ -150,8 +190,10 @@ class FrontBuilder {
     CostWeights primary{};
     for (int k = 0; k < d_; ++k) primary[idx(k)] = w[k] / range_[k];
     Candidate c;
-    oracle.solve(primary, secondary_, c.choice);
-    c.values = evaluate_deterministic(m_, c.choice);
+    std::vector<std::uint8_t> choice;
+    oracle.solve(primary, secondary_, choice);
+    c.values = evaluate_deterministic(m_, choice);
+    c.choice = PackedChoices(choice, bits_);
     c.z = normalize(c.values);
     return c;
   }
@@ -177,13 +219,16 @@ class FrontBuilder {
     const auto r = static_cast<std::uint32_t>(candidates_.size());
     std::vector<double> coords;
     coords.reserve(static_cast<std::size_t>(r) * (d_ + 1) * d_);
-    for (const Candidate& c : candidates_) coords.insert(coords.end(), c.z.begin(), c.z.end());
-    for (const Candidate& c : candidates_)
+    // Point ids are stable across rounds (the proven-facet cache is keyed by them): candidate
+    // c is id c (d+1), its copy with z_k = kBox is id c (d+1) + 1 + k.
+    for (const Candidate& c : candidates_) {
+      coords.insert(coords.end(), c.z.begin(), c.z.end());
       for (int k = 0; k < d_; ++k) {
         std::vector<double> z = c.z;
         z[k] = kBox;
         coords.insert(coords.end(), z.begin(), z.end());
       }
+    }
     const std::vector<HullFacet> facets = convex_hull_facets(coords, d_);
     std::set<std::uint32_t> real_vertices;
     std::size_t lower = 0;
@@ -192,7 +237,7 @@ class FrontBuilder {
       std::vector<std::uint32_t> key = f.vertices;
       std::vector<std::uint32_t> reals;
       for (std::uint32_t id : key)
-        if (id < r) reals.push_back(id);
+        if (id % (d_ + 1) == 0) reals.push_back(id / (d_ + 1));
       if (reals.empty()) continue;
       bool is_lower = true;
       for (int k = 0; k < d_; ++k)
@@ -205,7 +250,7 @@ class FrontBuilder {
       q.w.resize(d_);
       double norm = 0.0;
       for (int k = 0; k < d_; ++k) {
-        q.w[k] = std::max(0.0, -n[k]);
+        q.w[k] = -n[k] > 1e-12 ? -n[k] : 0.0;  // rounding noise is not a weight
         norm += q.w[k] * q.w[k];
       }
       norm = std::sqrt(norm);
@@ -223,27 +268,59 @@ class FrontBuilder {
     return {real_vertices.begin(), real_vertices.end()};
   }
 
+  // Queries the facets in batches of kBatch (whatever the thread count, so that the result does
+  // not depend on it; up to kBatch threads share a batch). A facet that a point found earlier in this
+  // round already lies beyond is not final, so it is skipped (left unproven) rather than
+  // queried: the next round's hull replaces it. That keeps the number of weight queries near
+  // (final facets + vertices) instead of (facets of every intermediate hull).
   void run_queries(std::vector<FacetQuery>& queries) {
-    std::atomic<std::size_t> next{0};
-    auto worker = [&]() {
-      WeightedSumOracle oracle(m_);
-      for (std::size_t i; (i = next.fetch_add(1)) < queries.size();) {
-        FacetQuery& q = queries[i];
-        q.found = query(oracle, q.w);
+    constexpr std::size_t kBatch = 4;
+    const unsigned threads = std::clamp<unsigned>(opt_.threads, 1u, kBatch);
+    std::vector<const Candidate*> found_this_round;
+    std::vector<WeightedSumOracle> oracles;
+    for (std::size_t t = 0; t < kBatch; ++t) oracles.emplace_back(m_);
+    std::size_t next = 0;
+    while (next < queries.size()) {
+      std::vector<FacetQuery*> batch;
+      while (next < queries.size() && batch.size() < kBatch) {
+        FacetQuery& q = queries[next++];
+        bool seen = false;
+        for (const Candidate* c : found_this_round) {
+          double s = 0.0;
+          for (int k = 0; k < d_; ++k) s += q.w[k] * c->z[k];
+          if (s < q.offset - opt_.tolerance) {
+            seen = true;
+            break;
+          }
+        }
+        if (seen) {
+          q.skipped = true;
+          continue;
+        }
+        batch.push_back(&q);
+      }
+      auto work = [&](std::size_t b) {
+        FacetQuery& q = *batch[b];
+        q.found = query(oracles[b], q.w);
         double s = 0.0;
         for (int k = 0; k < d_; ++k) s += q.w[k] * q.found.z[k];
         q.beyond = s < q.offset - opt_.tolerance;
+        if (!q.beyond) q.found = Candidate{};  // only new points keep their schedule
+      };
+      if (threads == 1 || batch.size() == 1) {
+        for (std::size_t b = 0; b < batch.size(); ++b) work(b);
+      } else {
+        std::vector<std::thread> pool;
+        for (unsigned t = 0; t < threads; ++t)
+          pool.emplace_back([&, t]() {
+            for (std::size_t b = t; b < batch.size(); b += threads) work(b);
+          });
+        for (auto& th : pool) th.join();
       }
-    };
-    const unsigned threads = std::max(1u, std::min<unsigned>(opt_.threads, queries.size()));
-    if (threads == 1) {
-      worker();
-    } else {
-      std::vector<std::thread> pool;
-      for (unsigned t = 0; t < threads; ++t) pool.emplace_back(worker);
-      for (auto& t : pool) t.join();
+      stats_.oracle_calls += batch.size();
+      for (FacetQuery* q : batch)
+        if (q->beyond) found_this_round.push_back(&q->found);
     }
-    stats_.oracle_calls += queries.size();
   }
 
   int affine_dimension(const std::vector<std::uint32_t>& ids) const {
@@ -262,6 +339,7 @@ class FrontBuilder {
   ParetoOptions opt_;
   std::vector<double> lo_, range_;
   CostWeights secondary_{};
+  int bits_ = 8;
   std::vector<Candidate> candidates_;
   ParetoStats stats_;
 };

@@ -1,0 +1,93 @@
+// Speed of the embedded solver on synthetic triangular MDPs (solver/random_mdp.h) with n = 100,
+// 300 and 1000 waypoints (about 5,000 to 500,000 states): the full 3-objective Pareto front,
+// one weighted-sum backward pass, and one forward evaluation. Counters report the front's size,
+// the number of weight queries and the peak resident memory.
+#include <benchmark/benchmark.h>
+#include <sys/resource.h>
+
+#include <map>
+
+#include "solver/compiled_mdp.h"
+#include "solver/evaluator.h"
+#include "solver/pareto_front.h"
+#include "solver/random_mdp.h"
+#include "solver/weighted_sum.h"
+
+namespace {
+
+using namespace tradeoff;
+
+const TriangularMdp& synthetic(int n) {
+  static std::map<int, TriangularMdp> cache;
+  auto it = cache.find(n);
+  if (it == cache.end()) {
+    RandomTriangularOptions o;
+    o.waypoints = n;
+    o.particles = 10000;
+    o.seed = 7;
+    it = cache.emplace(n, random_triangular_mdp(o)).first;
+  }
+  return it->second;
+}
+
+double peak_rss_mb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss / 1024.0;
+}
+
+void BM_ParetoFront3(benchmark::State& state) {
+  const TriangularMdp& mdp = synthetic(static_cast<int>(state.range(0)));
+  ParetoOptions opt;
+  opt.threads = static_cast<unsigned>(state.range(1));
+  ParetoFront f;
+  for (auto _ : state) {
+    f = compute_pareto_front(mdp, {Objective::p_targ, Objective::p_coll, Objective::e_energy}, opt);
+    benchmark::DoNotOptimize(f.vertices.data());
+  }
+  state.counters["states"] = static_cast<double>(mdp.state_count());
+  state.counters["vertices"] = static_cast<double>(f.vertices.size());
+  state.counters["oracle_calls"] = static_cast<double>(f.stats.oracle_calls);
+  state.counters["hull_rounds"] = static_cast<double>(f.stats.hull_rounds);
+  state.counters["peak_rss_MB"] = peak_rss_mb();
+}
+BENCHMARK(BM_ParetoFront3)
+    ->ArgsProduct({{100, 300, 1000}, {1, 2}})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+
+void BM_ParetoFront4(benchmark::State& state) {
+  const TriangularMdp& mdp = synthetic(static_cast<int>(state.range(0)));
+  ParetoOptions opt;
+  opt.threads = 2;
+  ParetoFront f;
+  for (auto _ : state) {
+    f = compute_pareto_front(mdp, {Objective::p_targ, Objective::p_coll, Objective::e_energy,
+                                   Objective::e_duration}, opt);
+    benchmark::DoNotOptimize(f.vertices.data());
+  }
+  state.counters["vertices"] = static_cast<double>(f.vertices.size());
+  state.counters["oracle_calls"] = static_cast<double>(f.stats.oracle_calls);
+}
+BENCHMARK(BM_ParetoFront4)->Arg(100)->Arg(300)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+void BM_WeightedSumPass(benchmark::State& state) {
+  const CompiledMdp m(synthetic(static_cast<int>(state.range(0))));
+  WeightedSumOracle oracle(m);
+  std::vector<std::uint8_t> choice;
+  CostWeights w{0.3, 0.5, 1e-4, 0, 0}, s{1, 1, 1e-5, 0, 0};
+  for (auto _ : state) benchmark::DoNotOptimize(oracle.solve(w, s, choice));
+  state.counters["states"] = static_cast<double>(m.state_count());
+}
+BENCHMARK(BM_WeightedSumPass)->Arg(100)->Arg(300)->Arg(1000)->Unit(benchmark::kMillisecond);
+
+void BM_ForwardEvaluation(benchmark::State& state) {
+  const CompiledMdp m(synthetic(static_cast<int>(state.range(0))));
+  std::vector<std::uint8_t> choice(m.state_count(), 0);
+  for (auto _ : state) benchmark::DoNotOptimize(evaluate_deterministic(m, choice).energy_j);
+}
+BENCHMARK(BM_ForwardEvaluation)->Arg(100)->Arg(300)->Arg(1000)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
