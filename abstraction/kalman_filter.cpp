@@ -24,8 +24,16 @@ Cov covariance_update(Cov& P, double sigma) {
   const int n = static_cast<int>(P.rows());
   Cov S = P;
   S.diagonal().array() += sigma * sigma;
-  // K = P S^-1; S is symmetric positive definite.
-  const Cov K = S.llt().solve(P).transpose();
+  // K = P S^-1; S is symmetric positive definite unless both P and sigma vanish, and then the
+  // measurement is exact and the filter takes it as it is (K = I, P = 0).
+  const Eigen::LLT<Cov> llt(S);
+  if (llt.info() != Eigen::Success || sigma == 0.0) {
+    if (sigma == 0.0) {
+      P.setZero();
+      return Cov::Identity(n, n);
+    }
+  }
+  const Cov K = llt.solve(P).transpose();
   Cov P_next = (Cov::Identity(n, n) - K) * P;
   P = 0.5 * (P_next + P_next.transpose());
   return K;

@@ -159,14 +159,16 @@ class DiagonalBuilder {
     const NominalLaw& law = setup_.chain.law(j);
     b.P = law.q;
     b.nominal = law.belief_mean;
-    const Cov L = law.q.llt().matrixL();
+    // A square root of Q_j that also works when Q_j is singular (zero noise).
+    const Eigen::SelfAdjointEigenSolver<Cov> es(law.q);
+    const Cov L = es.eigenvectors() * es.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal();
     const RandomStream rs = stream(j, j, kBelief, StreamPurpose::belief);
     double xi[kMaxStateDim];
     for (std::size_t p = 0; p < N; ++p) {
       rs.normal4(p, 0, xi);
       for (int d = 0; d < dim; ++d) {
         double e = 0.0;
-        for (int c = 0; c <= d; ++c) e += L(d, c) * xi[c];
+        for (int c = 0; c < dim; ++c) e += L(d, c) * xi[c];
         b.x[d][p] = law.belief_mean[d] + e;
         b.xh[d][p] = law.belief_mean[d];
       }

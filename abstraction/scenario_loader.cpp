@@ -138,8 +138,8 @@ class Loader {
       poly.push_back(point(v[k], field + "[" + std::to_string(k) + "]"));
     if (poly.size() < 3)
       fail(v, field, "expected a polygon with at least 3 vertices, got " + std::to_string(poly.size()));
-    if (std::abs(doubled_area(poly)) < 1e-12) fail(v, field, "degenerate polygon (zero area)");
     if (is_self_intersecting(poly)) fail(v, field, "self-intersecting polygon; expected a simple polygon");
+    if (std::abs(doubled_area(poly)) < 1e-12) fail(v, field, "degenerate polygon (zero area)");
     return poly;
   }
 

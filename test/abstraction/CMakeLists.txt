@@ -1,0 +1,8 @@
+tradeoff_test(triangular_mdp_test triangular_mdp_test.cpp tradeoff_abstraction)
+tradeoff_test(kalman_filter_test kalman_filter_test.cpp tradeoff_abstraction)
+tradeoff_test(resampling_test resampling_test.cpp tradeoff_abstraction)
+tradeoff_test(geometry_test geometry_test.cpp tradeoff_abstraction)
+tradeoff_test(scenario_loader_test scenario_loader_test.cpp tradeoff_abstraction)
+tradeoff_test(mdp_builder_test mdp_builder_test.cpp tradeoff_abstraction)
+tradeoff_test(mdp_json_test mdp_json_test.cpp tradeoff_abstraction)
+tradeoff_test(robot_dynamics_test robot_dynamics_test.cpp tradeoff_abstraction)

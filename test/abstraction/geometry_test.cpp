@@ -1,0 +1,47 @@
+#include "abstraction/geometry.h"
+
+#include <gtest/gtest.h>
+
+#include "abstraction/collision_map.h"
+
+namespace tradeoff {
+namespace {
+
+const Polygon kSquare = {{0, 0}, {2, 0}, {2, 2}, {0, 2}};
+
+TEST(Geometry, PointInPolygonAndSignedDistance) {
+  EXPECT_TRUE(point_in_polygon(kSquare, 1, 1));
+  EXPECT_FALSE(point_in_polygon(kSquare, 3, 1));
+  EXPECT_DOUBLE_EQ(signed_distance(kSquare, 1, 1), -1.0);
+  EXPECT_DOUBLE_EQ(signed_distance(kSquare, 3, 1), 1.0);
+  EXPECT_DOUBLE_EQ(signed_distance(kSquare, 5, 6), 5.0);  // to the corner (2, 2)
+  EXPECT_DOUBLE_EQ(doubled_area(kSquare), 8.0);
+}
+
+TEST(Geometry, DetectsSelfIntersection) {
+  EXPECT_FALSE(is_self_intersecting(kSquare));
+  const Polygon bowtie = {{0, 0}, {2, 2}, {2, 0}, {0, 2}};
+  EXPECT_TRUE(is_self_intersecting(bowtie));
+}
+
+TEST(CollisionMap, AgreesWithTheExactTestEverywhere) {
+  Workspace ws;
+  ws.x_min_m = 0;
+  ws.x_max_m = 4;
+  ws.y_min_m = 0;
+  ws.y_max_m = 3;
+  ws.obstacles = {{{1, 1}, {2, 1.2}, {1.6, 2.1}}, {{3, 0.5}, {3.5, 0.5}, {3.5, 1}, {3, 1}}};
+  for (double radius : {0.0, 0.3}) {
+    const CollisionMap map(ws, radius, 0.05);
+    for (int a = -10; a <= 410; ++a)
+      for (int b = -10; b <= 310; b += 3) {
+        const double x = a * 0.01 + 0.0013, y = b * 0.01 + 0.0007;
+        bool exact = x < radius || x > 4 - radius || y < radius || y > 3 - radius;
+        for (const auto& p : ws.obstacles) exact = exact || signed_distance(p, x, y) < radius;
+        ASSERT_EQ(map.collides(x, y), exact) << x << "," << y << " r=" << radius;
+      }
+  }
+}
+
+}  // namespace
+}  // namespace tradeoff

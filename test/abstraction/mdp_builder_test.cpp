@@ -1,0 +1,224 @@
+#include "abstraction/mdp_builder.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "abstraction/mdp_json.h"
+#include "abstraction/nominal_chain.h"
+#include "abstraction/scenario_loader.h"
+#include "abstraction/simulation_setup.h"
+#include "common/input_error.h"
+#include "scenario_fixtures.h"
+
+namespace tradeoff {
+namespace {
+
+using testing::scenario_yaml;
+
+BuildOptions quiet(unsigned threads = 1) {
+  BuildOptions o;
+  o.threads = threads;
+  o.show_progress = false;
+  return o;
+}
+
+const Choice* find_choice(const MdpState& s, Action a) {
+  for (const Choice& c : s.choices)
+    if (c.action == a) return &c;
+  return nullptr;
+}
+
+std::uint64_t count_to(const Choice& c, StateId s) {
+  for (const Transition& t : c.transitions)
+    if (t.target == s) return t.count;
+  return 0;
+}
+
+TEST(NominalChain, SboTargetIsTheFirstLawWhoseDurationsExceedTheBootTime) {
+  NominalChain chain;
+  for (int steps : {3, 4, 2, 6}) {
+    NominalLaw law;
+    law.delta_steps = steps;
+    chain.laws.push_back(law);
+  }
+  // Hand-computed: sums of Delta t from law i+1 on, first one strictly above T_boot = 5 steps.
+  EXPECT_EQ(chain.sbo_target(0, 5), 2);   // 3, 7
+  EXPECT_EQ(chain.sbo_target(1, 5), 3);   // 4, 6
+  EXPECT_EQ(chain.sbo_target(2, 5), 4);   // 2, 8
+  EXPECT_EQ(chain.sbo_target(3, 5), 4);   // 6
+  EXPECT_EQ(chain.sbo_target(4, 5), -1);  // nothing left
+  EXPECT_EQ(chain.sbo_target(0, 7), 3);   // 3, 7 (not above 7), 9
+  EXPECT_EQ(chain.sbo_target(2, 8), -1);  // 2, 8: never above 8
+}
+
+class BuiltFixture : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    sc_ = load_scenario_text(scenario_yaml({{"abstraction", "{particles: 300, seed: 11}"}}), "fixture.yaml");
+    mdp_ = build_mdp(sc_, quiet());
+  }
+  Scenario sc_;
+  TriangularMdp mdp_;
+};
+
+TEST_F(BuiltFixture, FollowsTheActionAvailabilityRulesAndTheSizeFormula) {
+  const int n = mdp_.waypoints();
+  const SimulationSetup setup(sc_);
+  int without_sbo = 0;
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= i; ++j) {
+      const MdpState& s = mdp_.state(mdp_.decision_state(i, j));
+      EXPECT_LE(s.choices.size(), 2u);
+      if (i == n) {
+        ASSERT_EQ(s.choices.size(), 1u);
+        EXPECT_EQ(s.choices[0].action, Action::end);
+        continue;
+      }
+      EXPECT_NE(find_choice(s, Action::off), nullptr);
+      EXPECT_EQ(find_choice(s, Action::on) != nullptr, i == j) << "on only at s_i^i";
+      long long rest = 0;
+      for (int k = i + 1; k <= n; ++k) rest += setup.chain.law(k).delta_steps;
+      const bool sbo_offered = j < i && rest > setup.boot_steps;
+      EXPECT_EQ(find_choice(s, Action::sbo) != nullptr, sbo_offered) << i << "," << j;
+      if (j < i && !sbo_offered) ++without_sbo;
+    }
+  EXPECT_EQ(mdp_.choice_count(), static_cast<std::size_t>(n * n + 2 * n + 4 - without_sbo));
+  EXPECT_EQ(mdp_.check(), "");
+}
+
+TEST_F(BuiltFixture, TransitionsGoWhereTheDesignSays) {
+  const int n = mdp_.waypoints();
+  const SimulationSetup setup(sc_);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j <= i; ++j) {
+      const MdpState& s = mdp_.state(mdp_.decision_state(i, j));
+      for (const Choice& c : s.choices) {
+        StateId expected = 0;
+        if (c.action == Action::off) expected = mdp_.decision_state(i + 1, j);
+        if (c.action == Action::on) expected = mdp_.decision_state(i + 1, i + 1);
+        if (c.action == Action::sbo) {
+          const int m = setup.chain.sbo_target(i, setup.boot_steps);
+          expected = mdp_.decision_state(m, m);
+        }
+        for (const Transition& t : c.transitions)
+          EXPECT_TRUE(t.target == expected || t.target == mdp_.coll()) << action_name(c.action);
+      }
+    }
+}
+
+TEST(MdpBuilder, IsIdenticalForAnyThreadCountAndRepeatedRuns) {
+  const Scenario sc = load_scenario_text(scenario_yaml({{"abstraction", "{particles: 200, seed: 5}"}}), "fixture.yaml");
+  auto text = [&](unsigned threads) {
+    std::ostringstream out;
+    write_mdp_json(build_mdp(sc, quiet(threads)), out);
+    return out.str();
+  };
+  const std::string one = text(1);
+  EXPECT_EQ(one, text(2));
+  EXPECT_EQ(one, text(3));
+  EXPECT_EQ(one, text(1));
+  BuildOptions other = quiet(1);
+  other.seed = 6;
+  other.seed_set = true;
+  std::ostringstream out;
+  write_mdp_json(build_mdp(sc, other), out);
+  EXPECT_NE(one, out.str()) << "a different seed must give different particles";
+}
+
+// Zero noise: the closed loop is deterministic, so every probability is 0 or 1 as the geometry
+// dictates, and the localization-off chain costs exactly base power times sum of Delta t.
+TEST(MdpBuilder, ZeroNoiseGivesCertainOutcomes) {
+  Scenario sc = load_scenario_text(scenario_yaml({{"abstraction", "{particles: 50, seed: 1}"}}), "fixture.yaml");
+  sc.sigma_w = 0.0;
+  sc.odometry.sigma = 0.0;
+  sc.localization.sigma = 0.0;
+  const TriangularMdp mdp = build_mdp(sc, quiet());
+  const SimulationSetup setup(sc);
+  const int n = mdp.waypoints();
+  for (const MdpState& s : mdp.states())
+    for (const Choice& c : s.choices)
+      for (const Transition& t : c.transitions) EXPECT_EQ(t.count, mdp.particles());
+  double off_energy = 0, sum_dt = 0;
+  for (int i = 0; i < n; ++i) {
+    const Choice* off = find_choice(mdp.state(mdp.decision_state(i, 0)), Action::off);
+    ASSERT_NE(off, nullptr);
+    EXPECT_EQ(count_to(*off, mdp.decision_state(i + 1, 0)), mdp.particles());
+    off_energy += off->energy_j;
+    EXPECT_EQ(off->energy_loc_j, 0.0);
+    sum_dt += setup.chain.law(i + 1).delta_steps * sc.dt_s;
+  }
+  EXPECT_NEAR(off_energy, sc.base_power_w * sum_dt, 1e-9);
+  EXPECT_EQ(count_to(mdp.state(mdp.decision_state(n, 0)).choices[0], mdp.targ()), mdp.particles());
+}
+
+TEST(MdpBuilder, ZeroNoiseThroughAWallCollidesSurelyAndLaterStatesAreUnreachable) {
+  // The straight segment from waypoint 1 to waypoint 2 crosses the wall at x in [2.9, 3.1].
+  Scenario sc = load_scenario_text(
+      scenario_yaml({{"obstacles", "[{polygon: [[2.9, 0.5], [3.1, 0.5], [3.1, 2.5], [2.9, 2.5]]}]"},
+                     {"waypoints", "[[2.0, 1.5], [4.0, 1.5], [5.0, 1.5]]"},
+                     {"target", "[[4.5, 1.0], [5.5, 1.0], [5.5, 2.0], [4.5, 2.0]]"},
+                     {"initial_state", "[1.0, 1.5, 0.0, 0.0]"},
+                     {"abstraction", "{particles: 20, seed: 1}"}}),
+      "wall.yaml");
+  sc.sigma_w = 0.0;
+  sc.odometry.sigma = 0.0;
+  sc.localization.sigma = 0.0;
+  const TriangularMdp mdp = build_mdp(sc, quiet());
+  const Choice* off = find_choice(mdp.state(mdp.decision_state(1, 0)), Action::off);
+  ASSERT_NE(off, nullptr);
+  EXPECT_EQ(count_to(*off, mdp.coll()), mdp.particles());
+  EXPECT_GT(off->duration_s, 0.0);  // a collided robot consumed until it hit the wall
+  const MdpState& dead = mdp.state(mdp.decision_state(2, 0));
+  EXPECT_EQ(dead.reached, 0u);
+  for (const Choice& c : dead.choices) {
+    EXPECT_EQ(count_to(c, mdp.coll()), mdp.particles());
+    EXPECT_EQ(c.energy_j, 0.0);
+  }
+}
+
+// One integration step of a linear-Gaussian system whose waypoint is where it stands: the next
+// position is x0 + sigma_w sqrt(dt) xi, so the probability of entering the half-plane
+// x > x0 + d is 1 - Phi(d / (sigma_w sqrt(dt))).
+TEST(MdpBuilder, HalfPlaneCollisionMatchesTheClosedForm) {
+  const double sigma_w = 0.1, dt = 1.0, d = 0.0842;
+  Scenario sc = load_scenario_text(
+      scenario_yaml({{"model", "linear2d"},
+                     {"dt", "1.0"},
+                     {"odometry", "{sigma: 0.2, rate_hz: 0.5}"},
+                     {"localization", "{sigma: 0.03, rate_hz: 0.5}"},
+                     {"controller", "{eps_mean_m: 100, eps_var: 1000, timeout_s: 100, reach_radius_m: 50}"},
+                     {"obstacles", "[{polygon: [[5.0842, 0.1], [9.9, 0.1], [9.9, 9.9], [5.0842, 9.9]]}]"},
+                     {"initial_state", "[5.0, 5.0]"},
+                     {"waypoints", "[[5.0, 5.0]]"},
+                     {"target", "[[4.0, 4.0], [5.05, 4.0], [5.05, 6.0], [4.0, 6.0]]"},
+                     {"abstraction", "{particles: 40000, seed: 9}"}}),
+      "halfplane.yaml");
+  sc.sigma_w = sigma_w;
+  const TriangularMdp mdp = build_mdp(sc, quiet(2));
+  const Choice* off = find_choice(mdp.state(mdp.decision_state(0, 0)), Action::off);
+  ASSERT_NE(off, nullptr);
+  const double p_hat = static_cast<double>(count_to(*off, mdp.coll())) / mdp.particles();
+  const double p = 0.5 * std::erfc(d / (sigma_w * std::sqrt(dt)) / std::sqrt(2.0));
+  const double se = std::sqrt(p * (1 - p) / mdp.particles());
+  EXPECT_NEAR(p_hat, p, 4 * se) << "closed form " << p;
+  EXPECT_NEAR(off->duration_s, dt, 1e-12);  // one step, collided or not
+}
+
+TEST(MdpBuilder, RefusesParticleCountsAboveTheMemoryCap) {
+  const Scenario sc = load_scenario_text(scenario_yaml(), "fixture.yaml");
+  BuildOptions o = quiet();
+  o.particles = 1000000000;
+  o.max_memory_bytes = std::size_t{1} << 30;
+  try {
+    build_mdp(sc, o);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("MiB"), std::string::npos);
+    EXPECT_EQ(e.field(), "particles");
+  }
+}
+
+}  // namespace
+}  // namespace tradeoff

@@ -1,0 +1,97 @@
+#include "abstraction/scenario_loader.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "common/input_error.h"
+#include "scenario_fixtures.h"
+
+namespace tradeoff {
+namespace {
+
+using testing::scenario_yaml;
+
+TEST(ScenarioLoader, ReadsTheFixture) {
+  const Scenario sc = load_scenario_text(scenario_yaml(), "fixture.yaml");
+  EXPECT_EQ(sc.name, "fixture");
+  EXPECT_EQ(sc.model, RobotModel::unicycle);
+  EXPECT_EQ(sc.waypoint_count(), 3);
+  EXPECT_DOUBLE_EQ(sc.localization.sigma, 0.03);
+  EXPECT_EQ(sc.particles, 200u);
+  EXPECT_EQ(sc.objectives.size(), 3u);
+  EXPECT_EQ(sc.source_hash.size(), 16u);
+}
+
+TEST(ScenarioLoader, LoadsEveryShippedScenario) {
+  int count = 0;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(TRADEOFF_SOURCE_DIR) + "/scenarios")) {
+    if (e.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(e.path().string());
+    EXPECT_NO_THROW(load_scenario(e.path().string()));
+    ++count;
+  }
+  EXPECT_GE(count, 1);
+}
+
+struct BadCase {
+  std::string name;
+  std::map<std::string, std::string> over;
+  std::string field;    // expected in the message
+  std::string problem;  // expected in the message
+  int line;             // expected line, 0 = do not check
+};
+
+class ScenarioLoaderBadInput : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(ScenarioLoaderBadInput, NamesFileLineFieldAndExpectation) {
+  const BadCase& c = GetParam();
+  try {
+    load_scenario_text(scenario_yaml(c.over), "bad.yaml");
+    FAIL() << "accepted bad input " << c.name;
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("bad.yaml"), std::string::npos) << msg;
+    EXPECT_NE(msg.find(c.field), std::string::npos) << msg;
+    EXPECT_NE(msg.find(c.problem), std::string::npos) << msg;
+    if (c.line > 0) EXPECT_EQ(e.line(), c.line) << msg;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, ScenarioLoaderBadInput,
+    ::testing::Values(
+        BadCase{"unknown_model", {{"model", "tank"}}, "model", "expected one of unicycle", 2},
+        BadCase{"negative_dt", {{"dt", "-0.1"}}, "dt_s", "positive", 3},
+        BadCase{"nan_sigma", {{"sigma_w", ".nan"}}, "process_noise.sigma_w", "finite", 5},
+        BadCase{"inf_sigma", {{"sigma_w", ".inf"}}, "process_noise.sigma_w", "finite", 5},
+        BadCase{"string_sigma", {{"sigma_w", "small"}}, "process_noise.sigma_w", "expected a number", 5},
+        BadCase{"zero_rate", {{"odometry", "{sigma: 0.2, rate_hz: 0}"}}, "sensors.odometry.rate_hz", "positive", 7},
+        BadCase{"missing_sigma", {{"localization", "{rate_hz: 16}"}}, "sensors.localization.sigma", "missing", 8},
+        BadCase{"typo_key", {{"odometry", "{sigma: 0.2, rate_hz: 16, ratehz: 3}"}}, "sensors.odometry.ratehz", "unknown key", 7},
+        BadCase{"dt_too_large", {{"dt", "0.1"}}, "dt_s", "smaller than the odometry sensor period", 3},
+        BadCase{"two_vertex_polygon", {{"obstacles", "[{polygon: [[1, 1], [2, 2]]}]"}}, "workspace.obstacles[0].polygon", "at least 3 vertices", 0},
+        BadCase{"bowtie", {{"obstacles", "[{polygon: [[5, 5], [6, 6], [6, 5], [5, 6]]}]"}}, "workspace.obstacles[0].polygon", "self-intersecting", 0},
+        BadCase{"zero_area", {{"obstacles", "[{polygon: [[5, 5], [6, 6], [7, 7]]}]"}}, "workspace.obstacles[0].polygon", "zero area", 0},
+        BadCase{"waypoint_in_obstacle", {{"waypoints", "[[2.0, 1.6], [3.0, 1.8], [4.0, 3.0]]"}}, "trajectory.waypoints[1]", "inside an obstacle", 0},
+        BadCase{"waypoint_outside", {{"waypoints", "[[2.0, 1.6], [11.0, 2.4], [4.0, 3.0]]"}}, "trajectory.waypoints[1]", "outside the bounds", 0},
+        BadCase{"target_misses_last", {{"target", "[[8, 8], [9, 8], [9, 9], [8, 9]]"}}, "workspace.target", "contain the last waypoint", 0},
+        BadCase{"no_waypoints", {{"waypoints", "[]"}}, "trajectory.waypoints", "non-empty", 0},
+        BadCase{"short_initial_state", {{"initial_state", "[1.0, 1.0]"}}, "trajectory.initial_state", "full state", 0},
+        BadCase{"zero_particles", {{"abstraction", "{particles: 0}"}}, "abstraction.particles", "positive integer", 0},
+        BadCase{"huge_particles", {{"abstraction", "{particles: 99999999999999}"}}, "abstraction.particles", "at most", 0},
+        BadCase{"fraction_particles", {{"abstraction", "{particles: 10.5}"}}, "abstraction.particles", "positive integer", 0},
+        BadCase{"bad_objective", {{"objectives", "[P_targ, energy]"}}, "objectives[1]", "expected one of P_targ", 0},
+        BadCase{"one_objective", {{"objectives", "[P_targ]"}}, "objectives", "2 to 4", 0},
+        BadCase{"unknown_top_key", {{"extra", "particle: 3\n"}}, "particle", "unknown key", 0},
+        BadCase{"rover_block_on_unicycle", {{"extra", "rover: {max_speed_mps: 1}\n"}}, "rover", "only allowed with model: rover", 0},
+        BadCase{"missing_power", {{"power", "{}"}}, "power.base_w", "missing", 0},
+        BadCase{"syntax_error", {{"waypoints", "[[2.0, 1.6], [3.0, 2.4"}}, "", "YAML syntax error", 0}),
+    [](const ::testing::TestParamInfo<BadCase>& info) { return info.param.name; });
+
+TEST(ScenarioLoader, MissingFileIsAnInputError) {
+  EXPECT_THROW(load_scenario("/nonexistent/scenario.yaml"), InputError);
+}
+
+}  // namespace
+}  // namespace tradeoff
