@@ -76,6 +76,7 @@ std::uint64_t LawSimulator::run(BeliefParticles& b, const LawPhase& phase,
       if (coll_.collides(xs[0], xs[1])) ledger.collided[p] = 1;
     }
     particle_steps += active.size();
+    if (phase.observer) phase.observer->on_step(b, loc_on, phase.booting);
 
     // Measurement z = x + v at the active sensor's rate; the gain is shared (H = I).
     const int period = loc_on ? sensors_.localization_steps : sensors_.odometry_steps;
