@@ -3,11 +3,13 @@
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
+#include <iostream>
 #include <ostream>
 
 #include "common/atomic_file.h"
 #include "common/input_error.h"
 #include "common/progress.h"
+#include "exporters/export_all.h"
 
 namespace tradeoff::cli {
 
@@ -47,9 +49,10 @@ TriangularMdp abstract_scenario(const Scenario& sc, const AbstractionOptions& ab
 }
 
 void write_all_exports(const TriangularMdp& mdp, const Scenario& sc, const std::string& out_dir) {
-  (void)mdp;
-  (void)sc;
-  (void)out_dir;
+  exporters::ExportOptions options;
+  options.properties.duration_objective = exporters::has_duration_objective(sc.objectives);
+  const auto result = exporters::export_all(mdp, out_dir, exporters::ExportFormats::all(), options);
+  for (const std::string& note : result.notes) std::cerr << "note: " << note << "\n";
 }
 
 void print_abstraction_summary(std::ostream& out, const Scenario& sc, const TriangularMdp& mdp,

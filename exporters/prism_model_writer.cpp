@@ -124,13 +124,16 @@ class ModelWriter {
           continue;
         }
         bool first = true;
+        std::string names;  // decision-state targets by name, so a reader need not decode s
         for (const Transition& t : ch.transitions) {
           if (t.probability <= 0.0) continue;  // zero-count entries carry nothing
           if (!first) out_ << " + ";
           first = false;
           out_ << format_probability(mdp_, t) << " : (s'=" << value(t.target) << ")";
+          if (mdp_.is_triangular() && mdp_.state(t.target).kind == StateKind::decision)
+            names += (names.empty() ? "  // to " : ", ") + state_name(mdp_, t.target);
         }
-        out_ << ";\n";
+        out_ << ";" << names << "\n";
       }
     }
     if (sink_) {

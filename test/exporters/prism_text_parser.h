@@ -63,7 +63,7 @@ inline ParsedModel parse_prism_text(const std::string& text) {
   std::istringstream in(text);
   const std::regex constant(R"(^const int (\w+) = (\d+);.*$)");
   const std::regex var(R"(^\s*s : \[0\.\.(\w+)\] init (\d+);$)");
-  const std::regex command(R"(^\s*\[(\w+)\]\s+s=(\w+) -> (.*);$)");
+  const std::regex command(R"(^\s*\[(\w+)\]\s+s=(\w+) -> ([^;]*);(?:\s*//.*)?$)");
   const std::regex update(R"(^\s*(?:([0-9/]+) : )?\(s'=(\w+)\)\s*$)");
   const std::regex label(R"(^label \"(\w+)\" = (.*);.*$)");
   const std::regex reward_head(R"(^rewards \"(\w+)\"$)");
