@@ -54,7 +54,8 @@ class ModelWriter {
     if (mdp_.is_triangular()) {
       out_ << "// States (variable s): s = i(i+1)/2 + j is s_i^j, \"at decision point i (waypoint i\n"
               "// reached), last localized at waypoint j\", 0 <= j <= i <= n; then COLL, TARG and FREE,\n"
-              "// absorbing in the MDP. s equals the state index of tradeoff's MDP and PRISM's.\n";
+              "// absorbing in the MDP. s is the state index of tradeoff's MDP; PRISM numbers only the\n"
+              "// reachable states (in order of s), so map its indices through -exportstates.\n";
     } else {
       out_ << "// States (variable s): the states of the imported model, in its order.\n";
     }

@@ -1,5 +1,5 @@
 // Writes the MDP as a PRISM model a person can read and load in the PRISM GUI: one variable s
-// (the state index, so PRISM's state indices equal ours), a comment naming s_i^j above each
+// (our state index), a comment naming s_i^j above each
 // state's commands, k/N probabilities, labels "coll"/"targ"/"free" and the reward structures.
 // The same text as a one-player PRISM-games `smg` (player "robot") with PrismModelType::smg.
 #pragma once

@@ -58,10 +58,8 @@ void write_prism_props(const TriangularMdp& mdp, std::ostream& out, const Proper
     p.add("minimum E_duration [s]", "multi(R{\"duration\"}min=? [ C ])");
     p.add("Pareto curve, E_energy (min) vs E_duration (min)",
           "multi(R{\"energy\"}min=? [ C ], R{\"duration\"}min=? [ C ])");
-    p.add("minimum E_energy [J] with P_targ >= " + pt + " and P_coll <= " + pc +
-              ", and E_duration [s] as second objective: a Pareto curve",
-          "multi(R{\"energy\"}min=? [ C ], R{\"duration\"}min=? [ C ], P>=" + pt + " [ F \"targ\" ], P<=" +
-              pc + " [ F \"coll\" ])");
+    // PRISM refuses two min/max objectives together with P>= / P<= bounds, so the constrained
+    // energy-duration trade-off is left to the 4-objective set of model-games.props.
   }
 }
 

@@ -48,7 +48,7 @@ TEST(PrismPropsWriter, PrismPropertiesAreTheDocumentedQueries) {
   EXPECT_EQ(p[5], "Pmax=? [ F \"targ\" ]");
   EXPECT_EQ(p[6], "Pmin=? [ F \"coll\" ]");
   EXPECT_EQ(p[7], "multi(R{\"energy\"}min=? [ C ])");
-  EXPECT_EQ(properties(props(false, true)).size(), 12u);
+  EXPECT_EQ(properties(props(false, true)).size(), 11u);
 }
 
 TEST(PrismPropsWriter, EveryPropertyHasANumberedComment) {

@@ -1,0 +1,207 @@
+// Runs the exported models and every exported property through the real PRISM and PRISM-games
+// when they are found (TRADEOFF_PRISM / TRADEOFF_PRISM_GAMES, else `prism` in PATH, told apart by
+// the banner), and checks PRISM's single-objective results against a backward pass to 1e-9.
+// Without them every test is skipped with a message saying how to point the tests at them.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <sys/wait.h>
+
+#include "abstraction/mdp_builder.h"
+#include "abstraction/scenario_loader.h"
+#include "common/progress.h"
+#include "exporters/explicit_reader.h"
+#include "exporters/export_all.h"
+#include "golden_files.h"
+#include "reference_values.h"
+#include "sample_mdp.h"
+
+namespace tradeoff::exporters {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string shell_quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+// Runs `prism args...` in `dir` (with a 600 s limit) and returns its console output.
+std::string run_prism(const std::string& prism, const std::string& dir, const std::vector<std::string>& args) {
+  std::string cmd = "cd " + shell_quote(dir) + " && timeout 600 " + shell_quote(prism);
+  for (const std::string& a : args) cmd += " " + shell_quote(a);
+  cmd += " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (std::size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+  pclose(p);
+  return out;
+}
+
+// The executable for PRISM (games = false) or PRISM-games, or "" if none is found.
+std::string find_prism(bool games) {
+  if (const char* env = std::getenv(games ? "TRADEOFF_PRISM_GAMES" : "TRADEOFF_PRISM"))
+    if (*env) return env;
+  const char* path = std::getenv("PATH");
+  std::stringstream ss(path ? path : "");
+  for (std::string d; std::getline(ss, d, ':');) {
+    const fs::path candidate = fs::path(d) / "prism";
+    if (!fs::exists(candidate)) continue;
+    const bool is_games = run_prism(candidate.string(), ".", {"-version"}).find("PRISM-games") != std::string::npos;
+    if (is_games == games) return candidate.string();
+  }
+  return "";
+}
+
+std::vector<std::string> error_lines(const std::string& log) {
+  std::vector<std::string> out;
+  std::istringstream in(log);
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("Error", 0) == 0) out.push_back(line);
+  return out;
+}
+
+std::vector<std::string> results(const std::string& log) {
+  std::vector<std::string> out;
+  std::istringstream in(log);
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("Result: ", 0) == 0) out.push_back(line.substr(8));
+  return out;
+}
+
+double number(const std::string& result) { return std::stod(result.substr(0, result.find(' '))); }
+
+const TriangularMdp& tiny_mdp() {
+  static const TriangularMdp mdp = [] {
+    Progress::set_enabled(false);
+    BuildOptions opt;
+    opt.threads = 2;
+    opt.show_progress = false;
+    return build_mdp(load_scenario(std::string(TRADEOFF_SOURCE_DIR) + "/scenarios/tiny.yaml"), opt);
+  }();
+  return mdp;
+}
+
+struct Case {
+  const char* name;
+  const TriangularMdp& (*mdp)();
+  bool duration;
+};
+const TriangularMdp& small() {
+  static const TriangularMdp m = test::small_mdp();
+  return m;
+}
+const Case kCases[] = {{"small", small, false}, {"small-duration", small, true}, {"tiny", tiny_mdp, false}};
+
+class RealPrism : public ::testing::TestWithParam<Case> {
+ protected:
+  std::string export_to(const std::string& name) {
+    const std::string dir = test::temp_dir(std::string("prism-") + GetParam().name + "-" + name);
+    ExportOptions o;
+    o.properties.duration_objective = GetParam().duration;
+    export_all(GetParam().mdp(), dir, ExportFormats::all(), o);
+    return dir;
+  }
+};
+
+TEST_P(RealPrism, EveryPropertyRunsAndSingleObjectivesMatchTheBackwardPass) {
+  const std::string prism = find_prism(false);
+  if (prism.empty()) GTEST_SKIP() << "PRISM not found: set TRADEOFF_PRISM to its bin/prism (or put it in PATH)";
+  const std::string dir = export_to("mdp");
+  const std::string log = run_prism(prism, dir, {"model.prism", "model.props"});
+  EXPECT_THAT(error_lines(log), ::testing::IsEmpty()) << log;
+  const auto r = results(log);
+  ASSERT_EQ(r.size(), GetParam().duration ? 11u : 9u) << log;
+  const TriangularMdp& mdp = GetParam().mdp();
+  using test::Optimum;
+  const StateId none = static_cast<StateId>(mdp.state_count());
+  EXPECT_NEAR(number(r[5]), test::optimal_value(mdp, mdp.targ(), Optimum::max), 1e-9);
+  EXPECT_NEAR(number(r[6]), test::optimal_value(mdp, mdp.coll(), Optimum::min), 1e-9);
+  EXPECT_NEAR(number(r[7]), test::optimal_value(mdp, none, Optimum::min, test::energy_of), 1e-9);
+  EXPECT_NEAR(number(r[8]), test::optimal_value(mdp, none, Optimum::min, test::energy_loc_of), 1e-9);
+  if (GetParam().duration)
+    EXPECT_NEAR(number(r[9]), test::optimal_value(mdp, none, Optimum::min, test::duration_of), 1e-9);
+  EXPECT_EQ(r[3], r[4]) << "the P and the one-shot reward encodings of the constrained query differ";
+  for (std::size_t k : {0u, 1u, 2u}) EXPECT_EQ(r[k].front(), '[') << "Pareto curve " << k + 1 << ": " << r[k];
+}
+
+TEST_P(RealPrism, ImportsTheExplicitFiles) {
+  const std::string prism = find_prism(false);
+  if (prism.empty()) GTEST_SKIP() << "PRISM not found: set TRADEOFF_PRISM to its bin/prism (or put it in PATH)";
+  const std::string dir = export_to("explicit");
+  std::ofstream(dir + "/import.props")
+      << "Pmax=? [ F \"targ\" ]\nmulti(R{\"energy\"}min=? [ C ])\nmulti(R{\"duration\"}min=? [ C ])\n";
+  const std::string log = run_prism(
+      prism, dir,
+      {"-importmodel", "model.tra,sta,lab", "-importtransrewards", "model-energy.trew", "-importtransrewards",
+       "model-energy_loc.trew", "-importtransrewards", "model-duration.trew", "import.props"});
+  EXPECT_THAT(error_lines(log), ::testing::IsEmpty()) << log;
+  const auto r = results(log);
+  ASSERT_EQ(r.size(), 3u) << log;
+  const TriangularMdp& mdp = GetParam().mdp();
+  const StateId none = static_cast<StateId>(mdp.state_count());
+  EXPECT_NEAR(number(r[0]), test::optimal_value(mdp, mdp.targ(), test::Optimum::max), 1e-9);
+  EXPECT_NEAR(number(r[1]), test::optimal_value(mdp, none, test::Optimum::min, test::energy_of), 1e-9);
+  EXPECT_NEAR(number(r[2]), test::optimal_value(mdp, none, test::Optimum::min, test::duration_of), 1e-9);
+}
+
+TEST_P(RealPrism, OurReaderReadsPrismsExportOfOurModel) {
+  const std::string prism = find_prism(false);
+  if (prism.empty()) GTEST_SKIP() << "PRISM not found: set TRADEOFF_PRISM to its bin/prism (or put it in PATH)";
+  const std::string dir = export_to("reexport");
+  const std::string log =
+      run_prism(prism, dir, {"model.prism", "-exportmodel", "prism.tra,sta,lab,trew:precision=17"});
+  EXPECT_THAT(error_lines(log), ::testing::IsEmpty()) << log;
+  ExplicitReadInfo info;
+  const TriangularMdp back = read_explicit_model(dir + "/prism.tra", &info);
+  const TriangularMdp& mdp = GetParam().mdp();
+  EXPECT_EQ(info.rewards_read, (std::vector<std::string>{"energy", "energy_loc", "duration"}));
+  EXPECT_EQ(info.rewards_ignored, (std::vector<std::string>{"targ_r", "coll_r"}));
+  using test::Optimum;
+  EXPECT_NEAR(test::optimal_value(back, back.targ(), Optimum::max), test::optimal_value(mdp, mdp.targ(), Optimum::max), 1e-12);
+  EXPECT_NEAR(test::optimal_value(back, back.coll(), Optimum::min), test::optimal_value(mdp, mdp.coll(), Optimum::min), 1e-12);
+  const StateId none_b = static_cast<StateId>(back.state_count()), none = static_cast<StateId>(mdp.state_count());
+  EXPECT_NEAR(test::optimal_value(back, none_b, Optimum::min, test::energy_of),
+              test::optimal_value(mdp, none, Optimum::min, test::energy_of), 1e-9);
+  EXPECT_NEAR(test::optimal_value(back, none_b, Optimum::max, test::duration_of),
+              test::optimal_value(mdp, none, Optimum::max, test::duration_of), 1e-9);
+}
+
+TEST_P(RealPrism, PrismGamesComputesTheParetoSetsAndTheSingleObjective) {
+  const std::string games = find_prism(true);
+  if (games.empty())
+    GTEST_SKIP() << "PRISM-games not found: set TRADEOFF_PRISM_GAMES to its bin/prism (or put it in PATH)";
+  const std::string dir = export_to("games");
+  const int n = GetParam().duration ? 6 : 5;
+  for (int prop = 1; prop <= n; ++prop) {
+    const bool pareto = prop <= n - 2;  // the last two are achievability and Pmax
+    std::vector<std::string> args = {"model-games.prism", "model-games.props", "-prop", std::to_string(prop)};
+    if (pareto) args.insert(args.end(), {"-pareto", "-paretoepsilon", "0"});
+    const std::string log = run_prism(games, dir, args);
+    EXPECT_THAT(error_lines(log), ::testing::IsEmpty()) << "property " << prop << "\n" << log;
+    if (pareto) EXPECT_NE(log.find("Resulting Pareto set:"), std::string::npos) << log;
+    if (prop == n) {
+      const auto r = results(log);
+      ASSERT_EQ(r.size(), 1u) << log;
+      EXPECT_NEAR(number(r[0]), test::optimal_value(GetParam().mdp(), GetParam().mdp().targ(), test::Optimum::max), 1e-9);
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Exported, RealPrism, ::testing::ValuesIn(kCases),
+                         [](const auto& info) {
+                           std::string n = info.param.name;
+                           for (char& c : n) if (c == '-') c = '_';
+                           return n;
+                         });
+
+}  // namespace
+}  // namespace tradeoff::exporters
