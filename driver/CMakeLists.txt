@@ -2,4 +2,5 @@
 file(GLOB TRADEOFF_DRIVER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 tradeoff_library(tradeoff_driver
   SOURCES ${TRADEOFF_DRIVER_SOURCES}
-  DEPS tradeoff_abstraction tradeoff_common fmt::fmt)
+  DEPS tradeoff_solver tradeoff_exporters tradeoff_abstraction tradeoff_common fmt::fmt
+       Boost::program_options)

@@ -1,0 +1,218 @@
+// `tradeoff crosscheck OUT`: runs the embedded solver and the real PRISM-games / PRISM on the
+// same MDP (OUT/mdp.json) and prints them side by side — every embedded Pareto vertex with its
+// nearest PRISM-games vertex, and constrained queries by our LP against PRISM's LP and value
+// iteration (with PRISM's LP adversary evaluated on our MDP). Exit 1 when anything differs
+// beyond the stated tolerances. The report is also written to OUT/prism/crosscheck.txt.
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "abstraction/mdp_json.h"
+#include "cli/command.h"
+#include "cli/options.h"
+#include "common/atomic_file.h"
+#include "common/input_error.h"
+#include "driver/crosscheck.h"
+#include "driver/prism_cli_options.h"
+#include "driver/prism_solver.h"
+#include "solver/objective.h"
+#include "solver/pareto_front.h"
+#include "solver/query.h"
+
+namespace tradeoff::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string number(double v) {
+  if (std::isnan(v)) return "NaN";
+  return fmt::format("{:.6f}", v);
+}
+
+std::string signed_number(double v) { return fmt::format("{:+.2e}", v); }
+
+// The default queries, chosen from the embedded front so that they are feasible and not
+// trivial: the best P_targ alone, and the least energy for a P_targ halfway between the
+// front's extremes with P_coll no worse than the front's worst.
+std::vector<Query> default_queries(const ParetoFront& front) {
+  std::vector<Query> queries;
+  const auto& objs = front.objectives;
+  auto has = [&](Objective o) { return std::find(objs.begin(), objs.end(), o) != objs.end(); };
+  if (has(Objective::p_targ)) {
+    Query q;
+    q.optimize = Objective::p_targ;
+    q.maximize = true;
+    queries.push_back(q);
+  }
+  if (has(Objective::e_energy) && has(Objective::p_targ) && !front.vertices.empty()) {
+    double lo = 1.0, hi = 0.0, coll = 0.0;
+    for (const auto& v : front.vertices) {
+      lo = std::min(lo, v.values.p_targ);
+      hi = std::max(hi, v.values.p_targ);
+      coll = std::max(coll, v.values.p_coll);
+    }
+    Query q;
+    q.optimize = Objective::e_energy;
+    // Rounded down to 4 decimals so the property text stays readable.
+    q.constraints.push_back({Objective::p_targ, Relation::at_least,
+                             std::floor((lo + hi) / 2 * 1e4) / 1e4});
+    if (has(Objective::p_coll)) {
+      q.constraints.push_back({Objective::p_coll, Relation::at_most, std::ceil(coll * 1e4) / 1e4});
+    }
+    queries.push_back(q);
+  }
+  return queries;
+}
+
+void print_front_comparison(std::ostream& out, const ParetoComparison& cmp,
+                            const ParetoFront& front, const PrismParetoResult& games) {
+  out << fmt::format("Pareto vertices: {} embedded (exact), {} PRISM-games ({}, -paretoepsilon "
+                     "{:g}, {:.2f} s)\n",
+                     front.vertices.size(), games.vertices.size(), games.solver,
+                     games.pareto_epsilon, games.elapsed_s);
+  out << fmt::format("tolerance per objective: |PRISM-games - embedded| <= {} (4 printed "
+                     "decimals, iterative precision)\n",
+                     cmp.tolerance.text());
+  std::string header = fmt::format("{:>4} {:>4}", "emb", "pg");
+  for (Objective o : cmp.objectives) {
+    header += fmt::format(" | {:>14} {:>14} {:>10}", std::string(objective_name(o)) + " emb",
+                          std::string(objective_name(o)) + " pg", "diff");
+  }
+  out << header << " | ok\n";
+  for (const auto& row : cmp.rows) {
+    std::string line = fmt::format("{:>4} {:>4}", row.embedded >= 0 ? std::to_string(row.embedded + 1) : "-",
+                                   row.prism >= 0 ? std::to_string(row.prism + 1) : "-");
+    for (std::size_t k = 0; k < cmp.objectives.size(); ++k) {
+      std::string e = row.embedded_values.empty() ? "-" : number(row.embedded_values[k]);
+      std::string p = row.prism_values.empty() ? "-" : number(row.prism_values[k]);
+      std::string d = row.difference.empty() ? "-" : signed_number(row.difference[k]);
+      line += fmt::format(" | {:>14} {:>14} {:>10}", e, p, d);
+    }
+    std::string verdict = row.within ? "ok" : (row.embedded < 0 ? "EXTRA" : "DIFFERS");
+    out << line << " | " << verdict << "\n";
+  }
+  out << fmt::format("front: {}\n\n", cmp.agree ? "agrees" : "DIFFERS");
+}
+
+void print_query_comparisons(std::ostream& out, const std::vector<QueryComparison>& rows,
+                             const std::string& prism_solver) {
+  out << fmt::format("Queries: embedded LP (GLPK, exact model) vs {}\n", prism_solver);
+  out << fmt::format("{:<48} {:<16} {:>14} {:>14} {:>10} {:>22} | ok\n", "query", "PRISM method",
+                     "embedded", "PRISM", "diff", "tolerance");
+  for (const auto& r : rows) {
+    std::string e = r.embedded_feasible ? number(r.embedded_value) : "infeasible";
+    std::string p = r.prism_feasible ? number(r.prism_value) : "infeasible";
+    std::string d = r.embedded_feasible && r.prism_feasible ? signed_number(r.prism_value - r.embedded_value) : "-";
+    bool value_ok = r.embedded_feasible == r.prism_feasible &&
+                    (!r.embedded_feasible || r.tolerance.accepts(r.prism_value, r.embedded_value));
+    out << fmt::format("{:<48} {:<16} {:>14} {:>14} {:>10} {:>22} | {}\n", r.query, r.method, e, p, d,
+                       r.tolerance.text(), value_ok ? "ok" : "DIFFERS");
+    if (r.has_schedule) {
+      out << fmt::format("{:<48} {:<16} {:>14} {:>14} {:>10} {:>22} | {}\n",
+                         "  PRISM's adversary evaluated on our MDP", "forward pass",
+                         number(r.schedule_value), number(r.prism_value),
+                         signed_number(r.schedule_value - r.prism_value),
+                         kAdversaryTolerance.text(), r.schedule_within ? "ok" : "DIFFERS");
+    }
+  }
+}
+
+int run_crosscheck(const std::vector<std::string>& args) {
+  po::options_description opts("options");
+  std::string out_dir, objectives_text = "P_targ,P_coll,E_energy", minimize, maximize, subject_to;
+  std::string only;
+  PrismOptions prism;
+  opts.add_options()
+      ("out", po::value(&out_dir)->required(), "output directory holding mdp.json")
+      ("objectives", po::value(&objectives_text)->default_value(objectives_text),
+       "objectives of the Pareto sets compared (2 to 4 of P_targ, P_coll, E_energy, "
+       "E_energy_loc, E_duration)")
+      ("minimize", po::value(&minimize), "one extra query: objective to minimize ...")
+      ("maximize", po::value(&maximize), "... or to maximize")
+      ("subject-to", po::value(&subject_to), "constraints of the extra query, e.g. "
+       "\"P_targ>=0.99,P_coll<=0.01\"")
+      ("only", po::value(&only), "run only 'prism' or only 'prism-games'");
+  add_prism_options(opts, prism);
+  po::positional_options_description pos;
+  pos.add("out", 1);
+  po::variables_map vm;
+  if (!parse_options("crosscheck", "OUT [options]\n\n"
+                     "Runs the embedded solver and PRISM-games (Pareto vertices, -paretoepsilon 0)\n"
+                     "and PRISM (constrained queries by LP and value iteration) on OUT/mdp.json\n"
+                     "and prints them side by side. Exit 1 if they differ beyond the stated\n"
+                     "tolerances, 3 if PRISM is missing or fails.",
+                     opts, pos, args, vm)) {
+    return kOk;
+  }
+  check_prism_options(prism);
+  if (!only.empty() && only != "prism" && only != "prism-games") {
+    throw InputError("command line", 0, "--only", "expected 'prism' or 'prism-games', got '" + only + "'");
+  }
+  if (!minimize.empty() && !maximize.empty()) {
+    throw InputError("command line", 0, "--minimize", "give --minimize or --maximize, not both");
+  }
+  std::vector<Objective> objectives = parse_objective_list(objectives_text, "command line", "--objectives");
+  std::string json = (fs::path(out_dir) / "mdp.json").string();
+  std::error_code ec;
+  if (!fs::exists(json, ec)) {
+    throw InputError(json, 0, "", "no mdp.json in this directory (run 'tradeoff abstract' first)");
+  }
+  TriangularMdp mdp = read_mdp_json(json);
+
+  std::ostringstream report;
+  report << fmt::format("crosscheck of {} ({} states, {} state-action pairs)\n\n", json,
+                        mdp.state_count(), mdp.choice_count());
+  bool agree = true;
+  ParetoFront front = compute_pareto_front(mdp, objectives);
+
+  if (only != "prism") {
+    PrismParetoResult games = prism_games_pareto(mdp, objectives, prism, out_dir, 0.0);
+    ParetoComparison cmp = compare_fronts(front, games);
+    print_front_comparison(report, cmp, front, games);
+    agree = agree && cmp.agree;
+  }
+  if (only != "prism-games") {
+    std::vector<Query> queries = default_queries(front);
+    if (!minimize.empty() || !maximize.empty()) {
+      Query q;
+      const std::string& name = minimize.empty() ? maximize : minimize;
+      auto o = objective_from_name(name);
+      if (!o) {
+        throw InputError("command line", 0, minimize.empty() ? "--maximize" : "--minimize",
+                         "unknown objective '" + name + "'");
+      }
+      q.optimize = *o;
+      q.maximize = minimize.empty();
+      if (!subject_to.empty()) q.constraints = parse_constraints(subject_to, "command line", "--subject-to");
+      queries.push_back(q);
+    }
+    std::vector<QueryComparison> rows;
+    std::string solver;
+    for (const Query& q : queries) {
+      QueryResult embedded = solve_query(mdp, q);
+      PrismQueryResult lp = prism_lp_schedule(mdp, q, prism, out_dir);
+      PrismQueryResult vi = prism_query_value(mdp, q, prism, out_dir);
+      solver = lp.solver;
+      rows.push_back(compare_query(q, embedded, lp));
+      rows.push_back(compare_query(q, embedded, vi));
+    }
+    print_query_comparisons(report, rows, solver);
+    for (const auto& r : rows) agree = agree && r.agree;
+  }
+  report << fmt::format("\nresult: {}\n", agree ? "the solvers agree within the stated tolerances"
+                                                : "the solvers DIFFER beyond the stated tolerances");
+  std::cout << report.str();
+  fs::create_directories(fs::path(out_dir) / "prism", ec);
+  write_file_atomically((fs::path(out_dir) / "prism" / "crosscheck.txt").string(), report.str());
+  return agree ? kOk : kCheckFailed;
+}
+
+TRADEOFF_REGISTER_COMMAND("crosscheck", "compare the embedded solver with real PRISM / PRISM-games",
+                          60, run_crosscheck);
+
+}  // namespace
+}  // namespace tradeoff::cli
