@@ -1,0 +1,1 @@
+tradeoff_test(cli_abstract_test cli_abstract_test.cpp tradeoff_abstraction)
