@@ -99,14 +99,24 @@ std::vector<std::uint8_t> to_states(const CompiledMdp& m, const std::vector<std:
 std::vector<double> probabilities_from_occupation(const CompiledMdp& m, const std::vector<double>& x) {
   std::vector<double> prob(m.choice_count(), 0.0);
   for (std::uint32_t p = 0; p < m.state_count(); ++p) {
+    const std::uint32_t c0 = m.choice_begin(p), c1 = m.choice_end(p);
     double total = 0.0;
-    for (std::uint32_t c = m.choice_begin(p); c < m.choice_end(p); ++c) total += std::max(x[c], 0.0);
+    for (std::uint32_t c = c0; c < c1; ++c) total += std::max(x[c], 0.0);
     if (total <= 0.0) {
-      prob[m.choice_begin(p)] = 1.0;
+      prob[c0] = 1.0;
       continue;
     }
-    for (std::uint32_t c = m.choice_begin(p); c < m.choice_end(p); ++c)
-      prob[c] = std::max(x[c], 0.0) / total;
+    // LP solutions carry rounding noise (x ~ 1e-17 where 0 is meant); shares below 1e-12 of
+    // the state's flow are dropped so the schedule reads as what it is.
+    double kept = 0.0;
+    for (std::uint32_t c = c0; c < c1; ++c) {
+      const double share = std::max(x[c], 0.0) / total;
+      if (share >= 1e-12) {
+        prob[c] = share;
+        kept += share;
+      }
+    }
+    for (std::uint32_t c = c0; c < c1; ++c) prob[c] /= kept;
   }
   return prob;
 }

@@ -1,0 +1,128 @@
+// `tradeoff pareto OUT | SCENARIO.yaml -o OUT | MODEL.tra`: the exact Pareto front of the MDP
+// with the embedded solver. Prints the paper's table (sigma_on row, every vertex, energy saved)
+// and writes OUT/pareto.csv and OUT/pareto.json (docs/solver.md).
+#include <filesystem>
+#include <fmt/format.h>
+#include <iostream>
+#include <sstream>
+
+#include "abstraction/mdp_json.h"
+#include "abstraction/scenario_loader.h"
+#include "cli/command.h"
+#include "cli/options.h"
+#include "cli/pipeline.h"
+#include "common/atomic_file.h"
+#include "common/input_error.h"
+#include "exporters/explicit_reader.h"
+#include "solver/objective.h"
+#include "solver/pareto_front.h"
+#include "solver/pareto_report.h"
+
+namespace tradeoff::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool has_extension(const std::string& path, std::initializer_list<const char*> exts) {
+  const std::string e = fs::path(path).extension().string();
+  for (const char* x : exts)
+    if (e == x) return true;
+  return false;
+}
+
+int run_pareto(const std::vector<std::string>& args) {
+  po::options_description opts("options");
+  std::string input, out_dir, objectives_text, scenario_path;
+  double tolerance = 1e-9, min_p_targ = 0.0;
+  AbstractionOptions ab;
+  opts.add_options()
+      ("input", po::value(&input)->required(),
+       "OUT (with mdp.json, or explicit model.tra), a scenario YAML, an mdp.json or a .tra file")
+      ("output,o", po::value(&out_dir), "output directory (default: the input directory)")
+      ("objectives", po::value(&objectives_text),
+       "2 to 4 of P_targ,P_coll,E_energy,E_energy_loc,E_duration (default: the scenario's, else "
+       "P_targ,P_coll,E_energy)")
+      ("scenario", po::value(&scenario_path), "scenario YAML whose `objectives` (and model) set the default")
+      ("tolerance", po::value(&tolerance)->default_value(1e-9),
+       "facet proof tolerance in normalized objective units (docs/solver.md)")
+      ("min-p-targ", po::value(&min_p_targ)->default_value(0.0),
+       "table only: list the vertices with P_targ at least this (the files keep all)");
+  add_abstraction_options(opts, ab);
+  po::positional_options_description pos;
+  pos.add("input", 1);
+  po::variables_map vm;
+  if (!parse_options("pareto", "OUT | SCENARIO.yaml -o OUT | MODEL.tra [options]", opts, pos, args, vm))
+    return kOk;
+  ab.seed_set = vm.count("seed") > 0;
+  if (!(tolerance > 0.0 && tolerance < 1e-2))
+    throw InputError("command line", 0, "--tolerance", "expected a value in (0, 0.01)");
+
+  std::optional<Scenario> scenario;
+  if (!scenario_path.empty()) scenario = load_scenario(scenario_path);
+  TriangularMdp mdp;
+  std::error_code ec;
+  if (fs::is_directory(input, ec)) {
+    if (out_dir.empty()) out_dir = input;
+    const fs::path json = fs::path(input) / "mdp.json";
+    if (fs::exists(json, ec)) {
+      mdp = read_mdp_json(json.string());
+    } else if (fs::exists(fs::path(input) / "model.tra", ec)) {
+      mdp = exporters::read_explicit_model(input);
+    } else {
+      throw InputError(input, 0, "", "holds neither mdp.json (run `tradeoff abstract` first) nor model.tra");
+    }
+  } else if (has_extension(input, {".yaml", ".yml"})) {
+    if (out_dir.empty()) throw InputError("command line", 0, "-o", "a scenario needs -o OUT for the results");
+    scenario = load_scenario(input);
+    prepare_output_directory(out_dir, *scenario, ab.force);
+    BuildStats stats;
+    mdp = abstract_scenario(*scenario, ab, &stats);
+    write_mdp_json(mdp, (fs::path(out_dir) / "mdp.json").string());
+    print_abstraction_summary(std::cout, *scenario, mdp, stats);
+  } else if (has_extension(input, {".tra"})) {
+    if (out_dir.empty()) out_dir = fs::path(input).parent_path().string();
+    mdp = exporters::read_explicit_model(input);
+  } else if (has_extension(input, {".json"})) {
+    if (out_dir.empty()) out_dir = fs::path(input).parent_path().string();
+    mdp = read_mdp_json(input);
+  } else {
+    throw InputError(input, 0, "", "expected an output directory, a scenario (.yaml), mdp.json or a .tra file");
+  }
+  if (out_dir.empty()) out_dir = ".";
+  ensure_output_directory(out_dir);
+
+  std::vector<Objective> objectives;
+  if (!objectives_text.empty())
+    objectives = parse_objective_list(objectives_text, "command line", "--objectives");
+  else if (scenario)
+    objectives = scenario_objectives(*scenario);
+  else
+    objectives = {Objective::p_targ, Objective::p_coll, Objective::e_energy};
+
+  ParetoOptions options;
+  options.tolerance = tolerance;
+  options.threads = resolve_threads(ab.threads);
+  ParetoReport report = make_pareto_report(mdp, compute_pareto_front(mdp, objectives, options));
+
+  std::cout << pareto_table(report, min_p_targ);
+  std::cout << fmt::format("solved in {:.3f} s: {} weight queries, {} hull rounds, {} states\n",
+                           report.front.stats.time_s, report.front.stats.oracle_calls,
+                           report.front.stats.hull_rounds, mdp.state_count());
+  {
+    AtomicFile csv((fs::path(out_dir) / "pareto.csv").string());
+    write_pareto_csv(report, csv.stream());
+    AtomicFile json((fs::path(out_dir) / "pareto.json").string());
+    write_pareto_json(report, mdp, json.stream());
+    csv.commit();
+    json.commit();
+  }
+  std::cout << "wrote " << (fs::path(out_dir) / "pareto.csv").string() << " and "
+            << (fs::path(out_dir) / "pareto.json").string() << "\n";
+  return kOk;
+}
+
+TRADEOFF_REGISTER_COMMAND("pareto", "exact Pareto front of the MDP (OUT/pareto.csv, pareto.json)", 30,
+                          run_pareto);
+
+}  // namespace
+}  // namespace tradeoff::cli

@@ -1,0 +1,214 @@
+// `tradeoff schedule OUT --vertex K | --minimize X [--subject-to C] | --maximize X ... |
+// --subject-to C | --mix K:w,... | --sigma on|off`: turns a point of the front (a vertex, a
+// convex combination of vertices, the answer of a constrained query, a reference schedule)
+// into a randomized memoryless schedule, writes OUT/schedule.csv and prints it along the
+// trajectory. An infeasible query prints the closest achievable values and exits with 1.
+#include <filesystem>
+#include <fmt/format.h>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "abstraction/mdp_json.h"
+#include "abstraction/scenario_loader.h"
+#include "cli/command.h"
+#include "cli/options.h"
+#include "common/input_error.h"
+#include "solver/mixture.h"
+#include "solver/objective.h"
+#include "solver/pareto_front.h"
+#include "solver/pareto_report.h"
+#include "solver/query.h"
+#include "solver/reference_schedules.h"
+#include "solver/schedule.h"
+#include "solver/schedule_view.h"
+
+namespace tradeoff::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+// "energy" etc. are accepted beside the column names.
+Objective objective_argument(const std::string& text, const std::string& option) {
+  static const std::pair<const char*, Objective> aliases[] = {
+      {"energy", Objective::e_energy}, {"energy_loc", Objective::e_energy_loc},
+      {"duration", Objective::e_duration}, {"targ", Objective::p_targ}, {"coll", Objective::p_coll}};
+  if (auto o = objective_from_name(text)) return *o;
+  for (auto [name, o] : aliases)
+    if (text == name) return o;
+  throw InputError("command line", 0, option,
+                   "unknown objective \"" + text + "\" (expected P_targ, P_coll, E_energy, E_energy_loc or E_duration)");
+}
+
+// The objectives `pareto` used, so that --vertex K means the same vertex as in its table.
+std::vector<Objective> front_objectives(const std::string& out_dir, const std::string& objectives_text,
+                                        const std::string& scenario_path, double* tolerance) {
+  if (!objectives_text.empty()) return parse_objective_list(objectives_text, "command line", "--objectives");
+  if (!scenario_path.empty()) return scenario_objectives(load_scenario(scenario_path));
+  const fs::path pj = fs::path(out_dir) / "pareto.json";
+  std::ifstream in(pj);
+  if (in) {
+    nlohmann::json root;
+    try {
+      root = nlohmann::json::parse(in);
+    } catch (const std::exception& e) {
+      throw InputError(pj.string(), 0, "", std::string("not valid JSON: ") + e.what());
+    }
+    if (!root.contains("objectives") || !root["objectives"].is_array())
+      throw InputError(pj.string(), 0, "objectives", "expected an array of objective names");
+    std::vector<std::string> names;
+    for (const auto& n : root["objectives"]) {
+      if (!n.is_string()) throw InputError(pj.string(), 0, "objectives", "expected objective names");
+      names.push_back(n.get<std::string>());
+    }
+    if (root.contains("tolerance") && root["tolerance"].is_number()) *tolerance = root["tolerance"].get<double>();
+    return parse_objectives(names, pj.string(), "objectives");
+  }
+  return {Objective::p_targ, Objective::p_coll, Objective::e_energy};
+}
+
+std::string values_text(const ObjectiveValues& v) {
+  std::string out;
+  for (Objective o : all_objectives()) out += fmt::format("  {:<13} {}\n", objective_name(o), plain_decimal(v.get(o)));
+  return out;
+}
+
+// "1:0.3,4:0.7" -> vertex indices (1-based) and weights.
+std::vector<std::pair<int, double>> parse_mix(const std::string& text) {
+  std::vector<std::pair<int, double>> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    const auto colon = item.find(':');
+    try {
+      if (colon == std::string::npos) throw std::invalid_argument("");
+      out.emplace_back(std::stoi(item.substr(0, colon)), std::stod(item.substr(colon + 1)));
+    } catch (const std::exception&) {
+      throw InputError("command line", 0, "--mix", "expected K:WEIGHT,K:WEIGHT,..., got \"" + item + "\"");
+    }
+  }
+  if (out.empty()) throw InputError("command line", 0, "--mix", "no vertex given");
+  return out;
+}
+
+int run_schedule(const std::vector<std::string>& args) {
+  po::options_description opts("options");
+  std::string out_dir, output, minimize, maximize, subject_to, objectives_text, scenario_path, mix, sigma;
+  int vertex = 0;
+  unsigned threads = 0;
+  opts.add_options()
+      ("out", po::value(&out_dir)->required(), "output directory OUT holding mdp.json")
+      ("vertex", po::value(&vertex), "Pareto vertex K (numbered as in `tradeoff pareto`'s table)")
+      ("mix", po::value(&mix), "convex combination of vertices, e.g. 1:0.25,3:0.75")
+      ("minimize", po::value(&minimize), "objective to minimize (e.g. E_energy)")
+      ("maximize", po::value(&maximize), "objective to maximize (e.g. P_targ)")
+      ("subject-to", po::value(&subject_to), "constraints, e.g. \"P_targ>=0.99,P_coll<=0.01\"; alone: "
+                                             "is this achievable?")
+      ("sigma", po::value(&sigma), "a reference schedule: on (sigma_on) or off (sigma_off)")
+      ("objectives", po::value(&objectives_text), "objectives of the front (default: those of OUT/pareto.json)")
+      ("scenario", po::value(&scenario_path), "scenario YAML whose `objectives` set the front's")
+      ("output,o", po::value(&output), "schedule file (default OUT/schedule.csv)")
+      ("threads,j", po::value(&threads)->default_value(0), "worker threads (0 = every core)");
+  po::positional_options_description pos;
+  pos.add("out", 1);
+  po::variables_map vm;
+  if (!parse_options("schedule", "OUT (--vertex K | --mix K:w,... | --minimize X | --maximize X | "
+                                 "--subject-to C | --sigma on|off) [options]",
+                     opts, pos, args, vm))
+    return kOk;
+  const int modes = (vm.count("vertex") > 0) + (vm.count("mix") > 0) + (vm.count("minimize") > 0) +
+                    (vm.count("maximize") > 0) + (vm.count("sigma") > 0) +
+                    (vm.count("subject-to") > 0 && !vm.count("minimize") && !vm.count("maximize"));
+  if (modes != 1)
+    throw InputError("command line", 0, "schedule",
+                     "give exactly one of --vertex, --mix, --minimize, --maximize, --subject-to, --sigma");
+  if (output.empty()) output = (fs::path(out_dir) / "schedule.csv").string();
+
+  const fs::path json = fs::path(out_dir) / "mdp.json";
+  std::error_code ec;
+  if (!fs::exists(json, ec))
+    throw InputError(json.string(), 0, "", "not found (run `tradeoff abstract` or `tradeoff pareto` first)");
+  const TriangularMdp mdp = read_mdp_json(json.string());
+  if (!mdp.is_triangular())
+    throw InputError(json.string(), 0, "waypoints", "schedules need a triangular MDP");
+
+  Policy policy;
+  std::string what;
+  if (vm.count("vertex") || vm.count("mix")) {
+    ParetoOptions options;
+    const auto objectives = front_objectives(out_dir, objectives_text, scenario_path, &options.tolerance);
+    options.threads = resolve_threads(threads);
+    const ParetoFront front = compute_pareto_front(mdp, objectives, options);
+    const int count = static_cast<int>(front.vertices.size());
+    auto check_index = [&](int k, const char* option) {
+      if (k < 1 || k > count)
+        throw InputError("command line", 0, option,
+                         fmt::format("vertex {} does not exist; the front has vertices 1..{}", k, count));
+    };
+    if (vm.count("vertex")) {
+      check_index(vertex, "--vertex");
+      policy = Policy::deterministic(mdp, front.vertices[vertex - 1].choice);
+      what = fmt::format("Pareto vertex {} of {}", vertex, count);
+    } else {
+      std::vector<std::vector<std::uint8_t>> choices;
+      std::vector<double> weights;
+      for (auto [k, w] : parse_mix(mix)) {
+        check_index(k, "--mix");
+        if (!(w >= 0.0)) throw InputError("command line", 0, "--mix", "weights must be non-negative");
+        choices.push_back(front.vertices[k - 1].choice);
+        weights.push_back(w);
+      }
+      double total = 0.0;
+      for (double w : weights) total += w;
+      if (std::abs(total - 1.0) > 1e-9)
+        throw InputError("command line", 0, "--mix", fmt::format("weights sum to {}, not 1", total));
+      policy = mixture_policy(mdp, choices, weights);
+      what = "convex combination " + mix;
+    }
+  } else if (vm.count("sigma")) {
+    if (sigma != "on" && sigma != "off") throw InputError("command line", 0, "--sigma", "expected on or off");
+    policy = Policy::deterministic(mdp, sigma == "on" ? sigma_on_choices(mdp) : sigma_off_choices(mdp));
+    what = "sigma_" + sigma;
+  } else {
+    Query q;
+    if (!minimize.empty()) q.optimize = objective_argument(minimize, "--minimize");
+    if (!maximize.empty()) {
+      q.optimize = objective_argument(maximize, "--maximize");
+      q.maximize = true;
+    }
+    if (!subject_to.empty()) q.constraints = parse_constraints(subject_to, "command line", "--subject-to");
+    const QueryResult r = solve_query(mdp, q);
+    what = q.optimize ? fmt::format("{} {}", q.maximize ? "maximum" : "minimum", objective_name(*q.optimize))
+                      : std::string("achievability");
+    if (!q.constraints.empty()) {
+      what += " subject to";
+      for (const Constraint& c : q.constraints) what += " " + constraint_text(c);
+    }
+    std::cout << what << ": " << r.message << "\n";
+    if (r.status == QueryStatus::infeasible) {
+      std::cout << fmt::format("closest achievable (every constraint relaxed by {} of its range):\n",
+                               plain_decimal(r.relaxation, 6))
+                << values_text(r.closest_values) << "no schedule written\n";
+      return kCheckFailed;
+    }
+    policy = r.policy;
+    if (q.optimize)
+      std::cout << fmt::format("LP optimum {}, schedule evaluates to {}\n", plain_decimal(r.lp_value),
+                               plain_decimal(r.values.get(*q.optimize)));
+  }
+
+  const Schedule schedule = schedule_from_policy(mdp, policy);
+  const ObjectiveValues values = evaluate_schedule(mdp, schedule);
+  std::cout << "schedule: " << what << "\n" << values_text(values) << "\n";
+  std::cout << schedule_trajectory_view(mdp, schedule);
+  write_schedule_csv(schedule, output);
+  std::cout << "wrote " << output << "\n";
+  return kOk;
+}
+
+TRADEOFF_REGISTER_COMMAND("schedule", "schedule for a Pareto vertex or a constrained query (OUT/schedule.csv)",
+                          40, run_schedule);
+
+}  // namespace
+}  // namespace tradeoff::cli

@@ -1,0 +1,200 @@
+#include "solver/pareto_report.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <ostream>
+
+#include "solver/front_membership.h"
+#include "solver/policy.h"
+#include "solver/reference_schedules.h"
+
+namespace tradeoff {
+namespace {
+
+using nlohmann::ordered_json;
+
+ReferencePoint reference(const TriangularMdp& mdp, const ParetoFront& front, const std::string& name,
+                         std::vector<std::uint8_t> choice) {
+  ReferencePoint r;
+  r.name = name;
+  r.values = evaluate_policy(mdp, Policy::deterministic(mdp, choice));
+  r.choice = std::move(choice);
+  r.pareto_optimal = is_pareto_optimal(front, r.values);
+  r.vertex = vertex_index(front, r.values);
+  return r;
+}
+
+// The fourth column of the paper's tables.
+Objective fourth_column(const ParetoFront& f) {
+  return std::find(f.objectives.begin(), f.objectives.end(), Objective::e_duration) != f.objectives.end()
+             ? Objective::e_duration
+             : Objective::e_energy_loc;
+}
+
+std::string saved_percent(double v, double reference) {
+  if (!(reference > 0.0)) return "-";
+  return fmt::format("{:.1f}", 100.0 * (1.0 - v / reference));
+}
+
+// A JSON number that prints as our plain decimal: nlohmann writes doubles with 17 digits,
+// which is exact and round-trips; keep that (the CSV carries the plain decimals).
+ordered_json values_json(const ObjectiveValues& v) {
+  ordered_json j;
+  for (Objective o : all_objectives()) j[objective_name(o)] = v.get(o);
+  return j;
+}
+
+ordered_json schedule_json(const TriangularMdp& mdp, const std::vector<std::uint8_t>& choice) {
+  if (!mdp.is_triangular()) {
+    ordered_json j = ordered_json::array();
+    for (std::uint8_t c : choice) j.push_back(c);
+    return j;
+  }
+  // Row i lists the actions at s_i^0 .. s_i^i.
+  ordered_json rows = ordered_json::array();
+  for (int i = 0; i <= mdp.waypoints(); ++i) {
+    ordered_json row = ordered_json::array();
+    for (int j = 0; j <= i; ++j) {
+      const StateId s = mdp.decision_state(i, j);
+      row.push_back(action_name(mdp.state(s).choices[choice[s]].action));
+    }
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+ordered_json reference_json(const TriangularMdp& mdp, const ReferencePoint& r) {
+  ordered_json j;
+  j["values"] = values_json(r.values);
+  j["pareto_optimal"] = r.pareto_optimal;
+  j["vertex"] = r.vertex >= 0 ? ordered_json(r.vertex + 1) : ordered_json(nullptr);
+  j["schedule"] = schedule_json(mdp, r.choice);
+  return j;
+}
+
+}  // namespace
+
+ParetoReport make_pareto_report(const TriangularMdp& mdp, ParetoFront front) {
+  ParetoReport r;
+  r.scenario_name = mdp.provenance().scenario_name;
+  r.scenario_hash = mdp.provenance().scenario_hash;
+  if (mdp.is_triangular()) {
+    r.sigma_on = reference(mdp, front, "sigma_on", sigma_on_choices(mdp));
+    r.sigma_off = reference(mdp, front, "sigma_off", sigma_off_choices(mdp));
+  }
+  r.front = std::move(front);
+  return r;
+}
+
+std::string plain_decimal(double v, int significant) {
+  if (v == 0.0 || !std::isfinite(v)) return v == 0.0 ? "0" : fmt::format("{}", v);
+  const int e = static_cast<int>(std::floor(std::log10(std::abs(v))));
+  const int decimals = std::max(0, significant - 1 - e);
+  std::string s = fmt::format("{:.{}f}", v, decimals);
+  if (s.find('.') != std::string::npos) {
+    s.erase(s.find_last_not_of('0') + 1);
+    if (s.back() == '.') s.pop_back();
+  }
+  if (s == "-0") s = "0";
+  return s;
+}
+
+std::string pareto_table(const ParetoReport& report, double min_p_targ) {
+  const ParetoFront& f = report.front;
+  const Objective fourth = fourth_column(f);
+  const std::string fourth_head = fourth == Objective::e_duration ? "E_duration[s]" : "E_energy_loc[J]";
+  std::string out;
+  out += fmt::format("{:<12} {:>10} {:>10} {:>14} {:>16} {:>9} {:>9}  {}\n", "schedule", "P_targ", "P_coll",
+                     "E_energy[J]", fourth_head, "saved_E%", "saved_4%", "note");
+  const ObjectiveValues* on = report.sigma_on ? &report.sigma_on->values : nullptr;
+  auto row = [&](const std::string& name, const ObjectiveValues& v, const std::string& note) {
+    out += fmt::format("{:<12} {:>10.6f} {:>10.6f} {:>14.3f} {:>16.3f} {:>9} {:>9}  {}\n", name, v.p_targ, v.p_coll,
+                       v.energy_j, v.get(fourth), on ? saved_percent(v.energy_j, on->energy_j) : "-",
+                       on ? saved_percent(v.get(fourth), on->get(fourth)) : "-", note);
+  };
+  if (report.sigma_on) {
+    const ReferencePoint& r = *report.sigma_on;
+    row("sigma_on", r.values,
+        r.vertex >= 0 ? fmt::format("vertex {}", r.vertex + 1)
+                      : (r.pareto_optimal ? "Pareto optimal, not a vertex" : "dominated"));
+  }
+  std::size_t shown = 0;
+  for (std::size_t v = 0; v < f.vertices.size(); ++v) {
+    if (f.vertices[v].values.p_targ < min_p_targ) continue;
+    ++shown;
+    std::string note;
+    if (report.sigma_off && report.sigma_off->vertex == static_cast<int>(v)) note += "sigma_off ";
+    if (report.sigma_on && report.sigma_on->vertex == static_cast<int>(v)) note += "sigma_on ";
+    row(fmt::format("vertex {}", v + 1), f.vertices[v].values, note);
+  }
+  out += fmt::format("{} Pareto vertices", f.vertices.size());
+  if (shown != f.vertices.size()) out += fmt::format(" ({} shown, with P_targ >= {})", shown, min_p_targ);
+  out += fmt::format("; objectives");
+  for (Objective o : f.objectives) out += std::string(" ") + objective_name(o);
+  out += "\n";
+  if (report.sigma_off && report.sigma_off->vertex < 0)
+    out += fmt::format("sigma_off is {}\n", report.sigma_off->pareto_optimal ? "Pareto optimal but not a vertex"
+                                                                               : "dominated");
+  if (!f.stats.complete) out += "warning: the vertex cap stopped the refinement; the front is incomplete\n";
+  return out;
+}
+
+void write_pareto_csv(const ParetoReport& report, std::ostream& out) {
+  const ParetoFront& f = report.front;
+  out << "vertex";
+  for (Objective o : f.objectives) out << ',' << objective_name(o);
+  out << '\n';
+  for (std::size_t v = 0; v < f.vertices.size(); ++v) {
+    out << v + 1;
+    for (Objective o : f.objectives) out << ',' << plain_decimal(f.vertices[v].values.get(o));
+    out << '\n';
+  }
+}
+
+void write_pareto_json(const ParetoReport& report, const TriangularMdp& mdp, std::ostream& out) {
+  const ParetoFront& f = report.front;
+  ordered_json root;
+  root["format"] = "tradeoff-pareto";
+  root["version"] = 1;
+  root["solver"] = "embedded";
+  root["tool_version"] = TRADEOFF_VERSION;
+  root["scenario_name"] = report.scenario_name;
+  root["scenario_hash"] = report.scenario_hash;
+  ordered_json objectives = ordered_json::array();
+  for (Objective o : f.objectives) objectives.push_back(objective_name(o));
+  root["objectives"] = objectives;
+  root["tolerance"] = f.tolerance;
+  root["complete"] = f.stats.complete;
+  root["affine_dimension"] = f.affine_dimension;
+  root["normalization"] = {{"cost_lo", f.cost_lo}, {"cost_range", f.cost_range}};
+  root["oracle_calls"] = f.stats.oracle_calls;
+  root["hull_rounds"] = f.stats.hull_rounds;
+  ordered_json vertices = ordered_json::array();
+  const Objective fourth = fourth_column(f);
+  for (std::size_t v = 0; v < f.vertices.size(); ++v) {
+    ordered_json j;
+    j["vertex"] = v + 1;
+    j["values"] = values_json(f.vertices[v].values);
+    if (report.sigma_on && report.sigma_on->values.energy_j > 0.0) {
+      const ObjectiveValues& on = report.sigma_on->values;
+      j["saved_percent_vs_sigma_on"] = {
+          {"E_energy", 100.0 * (1.0 - f.vertices[v].values.energy_j / on.energy_j)},
+          {objective_name(fourth),
+           on.get(fourth) > 0.0 ? ordered_json(100.0 * (1.0 - f.vertices[v].values.get(fourth) / on.get(fourth)))
+                                : ordered_json(nullptr)}};
+    }
+    j["is_sigma_off"] = report.sigma_off && report.sigma_off->vertex == static_cast<int>(v);
+    j["is_sigma_on"] = report.sigma_on && report.sigma_on->vertex == static_cast<int>(v);
+    j["schedule"] = schedule_json(mdp, f.vertices[v].choice);
+    vertices.push_back(std::move(j));
+  }
+  root["vertices"] = std::move(vertices);
+  root["sigma_on"] = report.sigma_on ? reference_json(mdp, *report.sigma_on) : ordered_json(nullptr);
+  root["sigma_off"] = report.sigma_off ? reference_json(mdp, *report.sigma_off) : ordered_json(nullptr);
+  out << root.dump(1) << '\n';
+}
+
+}  // namespace tradeoff

@@ -1,0 +1,47 @@
+// What `tradeoff pareto` reports about a front: the vertices plus the paper's reference
+// schedules sigma_on / sigma_off (their values, whether they are Pareto optimal, which vertex
+// they are), and the writers of the paper-style table, OUT/pareto.csv and OUT/pareto.json
+// (formats in docs/solver.md). Deterministic output: fixed order, fixed precision, no times.
+#pragma once
+
+#include <cstdint>
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "abstraction/triangular_mdp.h"
+#include "solver/pareto_front.h"
+
+namespace tradeoff {
+
+struct ReferencePoint {
+  std::string name;  // "sigma_on", "sigma_off"
+  ObjectiveValues values;
+  std::vector<std::uint8_t> choice;  // per MDP state id
+  bool pareto_optimal = false;
+  int vertex = -1;  // index into front.vertices, -1 if not a vertex
+};
+
+struct ParetoReport {
+  ParetoFront front;
+  std::optional<ReferencePoint> sigma_on, sigma_off;  // triangular MDPs only
+  std::string scenario_name, scenario_hash;
+};
+
+// Evaluates sigma_on / sigma_off (for a triangular MDP) and places them against the front.
+ParetoReport make_pareto_report(const TriangularMdp& mdp, ParetoFront front);
+
+// At least 12 significant digits, never an exponent ("0.000123456789012", "6543.21").
+std::string plain_decimal(double v, int significant = 12);
+
+// The paper's table (Table I): the sigma_on row, then every vertex (numbered from 1) with
+// P_targ, P_coll, E_energy, E_energy_loc (E_duration when it is an objective), and the % of
+// both energies saved over sigma_on; sigma_on / sigma_off marked where they are vertices.
+// Vertices with P_targ below `min_p_targ` are left out of the rows (the count says so).
+std::string pareto_table(const ParetoReport& report, double min_p_targ = 0.0);
+
+void write_pareto_csv(const ParetoReport& report, std::ostream& out);
+void write_pareto_json(const ParetoReport& report, const TriangularMdp& mdp, std::ostream& out);
+
+}  // namespace tradeoff
