@@ -1,1 +1,4 @@
 # Benchmarks: added by each part of the work.
+find_package(benchmark REQUIRED)
+add_executable(solver_bench solver_bench.cpp)
+target_link_libraries(solver_bench PRIVATE tradeoff_solver benchmark::benchmark)
