@@ -4,6 +4,9 @@
 // the number of weight queries and the peak resident memory.
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
+#include <unistd.h>
+
+#include <cstdio>
 
 #include <map>
 
@@ -30,6 +33,15 @@ const TriangularMdp& synthetic(int n) {
   return it->second;
 }
 
+double current_rss_mb() {
+  long pages_total = 0, pages_resident = 0;
+  if (FILE* f = std::fopen("/proc/self/statm", "r")) {
+    if (std::fscanf(f, "%ld %ld", &pages_total, &pages_resident) != 2) pages_resident = 0;
+    std::fclose(f);
+  }
+  return pages_resident * (sysconf(_SC_PAGESIZE) / 1048576.0);
+}
+
 double peak_rss_mb() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
@@ -38,6 +50,7 @@ double peak_rss_mb() {
 
 void BM_ParetoFront3(benchmark::State& state) {
   const TriangularMdp& mdp = synthetic(static_cast<int>(state.range(0)));
+  const double rss_mdp = current_rss_mb();
   ParetoOptions opt;
   opt.threads = static_cast<unsigned>(state.range(1));
   ParetoFront f;
@@ -50,6 +63,10 @@ void BM_ParetoFront3(benchmark::State& state) {
   state.counters["oracle_calls"] = static_cast<double>(f.stats.oracle_calls);
   state.counters["hull_rounds"] = static_cast<double>(f.stats.hull_rounds);
   state.counters["peak_rss_MB"] = peak_rss_mb();
+  state.counters["rss_before_MB"] = rss_mdp;  // the TriangularMdp itself (and earlier runs)
+  std::size_t vertex_bytes = 0;
+  for (const auto& v : f.vertices) vertex_bytes += v.choice.size();
+  state.counters["vertex_schedules_MB"] = vertex_bytes / 1048576.0;
 }
 BENCHMARK(BM_ParetoFront3)
     ->ArgsProduct({{100, 300, 1000}, {1, 2}})

@@ -2,15 +2,12 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
-#include <cstdio>
-#include <cstdlib>
 
 #include "solver/compiled_mdp.h"
 #include "solver/convex_hull.h"
@@ -106,11 +103,6 @@ class FrontBuilder {
       hull_real_vertices = lower_hull(queries, proven);
       if (queries.empty()) break;
       run_queries(queries);
-      if (std::getenv("TRADEOFF_SOLVER_DEBUG")) {
-        std::size_t b = 0, sk = 0;
-        for (auto& q : queries) { b += q.beyond; sk += q.skipped; }
-        std::fprintf(stderr, "round %zu: points %zu, queries %zu, beyond %zu, skipped %zu\n", stats_.hull_rounds, candidates_.size(), queries.size(), b, sk);
-      }
       for (FacetQuery& q : queries) {
         if (q.skipped) continue;
         // A point beyond the facet but within the tolerance of a known point proves it too.
@@ -274,7 +266,7 @@ class FrontBuilder {
   // queried: the next round's hull replaces it. That keeps the number of weight queries near
   // (final facets + vertices) instead of (facets of every intermediate hull).
   void run_queries(std::vector<FacetQuery>& queries) {
-    constexpr std::size_t kBatch = 4;
+    constexpr std::size_t kBatch = 2;
     const unsigned threads = std::clamp<unsigned>(opt_.threads, 1u, kBatch);
     std::vector<const Candidate*> found_this_round;
     std::vector<WeightedSumOracle> oracles;
