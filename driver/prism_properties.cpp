@@ -7,7 +7,8 @@
 namespace tradeoff {
 namespace {
 
-std::string bound(double value) { return fmt::format("{:.17g}", value); }
+// Shortest text that reads back as the same double (0.9957, not 0.99570000000000003).
+std::string bound(double value) { return fmt::format("{}", value); }
 
 std::string reward(Objective o) { return fmt::format("R{{\"{}\"}}", reward_structure(o)); }
 

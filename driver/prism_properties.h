@@ -24,7 +24,7 @@ std::string games_pareto_property(const std::vector<Objective>& objectives,
 // PRISM's numerical multi-objective query for `query`:
 // multi(R{"energy"}min=? [ C ], R{"targ_r"}>=0.99 [ C ], R{"coll_r"}<=0.01 [ C ]).
 // A feasibility query (nothing optimized) becomes multi(c1, c2, ...) (a Boolean answer).
-// Bounds are written with 17 significant digits. Throws InputError (field `query`) if the
+// Bounds are written as the shortest text that reads back exactly. Throws InputError (field `query`) if the
 // query has no objective and no constraint.
 std::string multi_query_property(const Query& query);
 

@@ -54,10 +54,10 @@ PrismInstallation locate(PrismProgram program, const PrismOptions& options,
   static std::map<std::string, PrismInstallation> cache;
   const char* env = std::getenv(program_environment(program));
   const char* path = std::getenv("PATH");
-  std::string key = fmt::format("{}\n{}\n{}\n{}\n{}", static_cast<int>(program),
+  std::string key = fmt::format("{}\n{}\n{}\n{}", static_cast<int>(program),
                                 program == PrismProgram::prism ? options.prism_path
                                                                : options.prism_games_path,
-                                env ? env : "", path ? path : "", options.timeout_s);
+                                env ? env : "", path ? path : "");
   std::lock_guard<std::mutex> lock(mutex);
   if (auto it = cache.find(key); it != cache.end()) return it->second;
   PrismLocateOptions locate_options;
