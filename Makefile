@@ -1,0 +1,60 @@
+# Top-level pipeline. `make demo` is the README's first command; `make paper` reproduces every
+# case study of the paper from scenarios/ into out/ plus the hardware design comparison.
+# Safe with `make -j`: every output directory has exactly one rule writing it.
+
+BUILD ?= build
+TRADEOFF := $(BUILD)/cli/tradeoff
+OUT ?= out
+# Extra options for every `tradeoff run` of `make paper`, e.g. RUN_OPTIONS="--runs 2000".
+RUN_OPTIONS ?=
+
+PAPER_SCENARIOS := unicycle-open unicycle-narrow unicycle-winding rover-room hardware-ipc hardware-ipc2
+# Only the scenarios that exist in scenarios/.
+PAPER_PRESENT := $(foreach s,$(PAPER_SCENARIOS),$(if $(wildcard scenarios/$(s).yaml),$(s)))
+PAPER_REPORTS := $(foreach s,$(PAPER_PRESENT),$(OUT)/$(s)/report.md)
+COMPARE := $(if $(and $(filter hardware-ipc,$(PAPER_PRESENT)),$(filter hardware-ipc2,$(PAPER_PRESENT))),$(OUT)/compare/compare.md)
+
+.PHONY: demo test paper build FORCE
+
+# Installs missing Debian packages (scripts/setup.sh) and configures the build once.
+$(BUILD)/build.ninja:
+	scripts/setup.sh --no-build
+	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release
+
+# Ninja decides whether anything changed; the executable's time stamp moves only when relinked.
+$(TRADEOFF): $(BUILD)/build.ninja FORCE
+	cmake --build $(BUILD) --target tradeoff
+
+build: $(TRADEOFF)
+
+demo: $(TRADEOFF)
+	$(TRADEOFF) run scenarios/tiny.yaml -o $(OUT)/tiny --force
+
+test: $(BUILD)/build.ninja
+	cmake --build $(BUILD)
+	cd $(BUILD) && ctest --output-on-failure
+
+paper: $(PAPER_REPORTS) $(COMPARE)
+	@echo "paper: $(words $(PAPER_REPORTS)) of $(words $(PAPER_SCENARIOS)) scenarios in $(OUT)/ ($(PAPER_PRESENT))"
+
+$(OUT)/%/report.md: scenarios/%.yaml $(TRADEOFF)
+	$(TRADEOFF) run $< -o $(OUT)/$* --force -q $(RUN_OPTIONS)
+
+$(OUT)/compare/compare.md: $(OUT)/hardware-ipc/report.md $(OUT)/hardware-ipc2/report.md
+	$(TRADEOFF) compare $(OUT)/hardware-ipc $(OUT)/hardware-ipc2 -o $(OUT)/compare
+
+FORCE:
+
+# prism-models/<scenario>/: the exported PRISM / PRISM-games models, properties and explicit files
+# of every shipped scenario at its default settings (see prism-models/README.md). Deterministic:
+# `make models-check` regenerates them and fails if they differ from the committed files.
+MODEL_SCENARIOS := $(basename $(notdir $(wildcard scenarios/*.yaml)))
+.PHONY: models models-check
+models: $(TRADEOFF)
+	@for s in $(MODEL_SCENARIOS); do \
+	  echo "models: $$s"; rm -rf prism-models/$$s; \
+	  $(TRADEOFF) export scenarios/$$s.yaml -o prism-models/$$s -q > /dev/null || exit 1; \
+	  rm -f prism-models/$$s/scenario.hash; \
+	done
+models-check: models
+	git diff --exit-code -- prism-models && test -z "$$(git status --porcelain -- prism-models)"

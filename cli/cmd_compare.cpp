@@ -1,0 +1,100 @@
+// `tradeoff compare OUT_A OUT_B [-o DIR] [--durations <=130,<=120,=90]`: compares two designs of
+// the same mission (e.g. the hardware IPC vs IPC2) from their `tradeoff run` outputs: for each
+// duration bound which design reaches which P_targ / P_coll at what energy (exact LPs), where
+// one dominates the other, and both fronts in one figure. Writes DIR/compare.md, compare.csv,
+// DIR/figures/compare_fronts.{svg,png}.
+#include <filesystem>
+#include <fmt/format.h>
+#include <iostream>
+
+#include "abstraction/mdp_json.h"
+#include "cli/command.h"
+#include "cli/options.h"
+#include "common/atomic_file.h"
+#include "common/input_error.h"
+#include "solver/objective.h"
+#include "validation/design_comparison.h"
+#include "validation/figures.h"
+
+namespace tradeoff::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string front_rows(const FrontFile& f) {
+  std::string s = "# Pareto vertices of " + f.scenario_name + ": vertex P_targ P_coll E_energy E_energy_loc E_duration\n";
+  for (std::size_t v = 0; v < f.vertices.size(); ++v) {
+    const ObjectiveValues& x = f.vertices[v];
+    s += fmt::format("{} {:.10g} {:.10g} {:.10g} {:.10g} {:.10g}\n", v + 1, x.p_targ, x.p_coll, x.energy_j,
+                     x.energy_loc_j, x.duration_s);
+  }
+  return s;
+}
+
+int run_compare(const std::vector<std::string>& args) {
+  po::options_description opts("options");
+  std::string dir_a, dir_b, out_dir, durations = "<=130,<=120,=90";
+  bool no_figures = false;
+  opts.add_options()
+      ("a", po::value(&dir_a)->required(), "OUT_A (a `tradeoff run` output directory)")
+      ("b", po::value(&dir_b)->required(), "OUT_B")
+      ("output,o", po::value(&out_dir), "where to write (default: OUT_A/../compare)")
+      ("durations", po::value(&durations)->default_value(durations), "duration bounds in s: <=D or =D, comma-separated")
+      ("no-figures", po::bool_switch(&no_figures), "do not run gnuplot");
+  po::positional_options_description pos;
+  pos.add("a", 1).add("b", 1);
+  po::variables_map vm;
+  if (!parse_options("compare", "OUT_A OUT_B [-o DIR] [--durations <=130,<=120,=90]", opts, pos, args, vm))
+    return kOk;
+  const auto bounds = parse_duration_bounds(durations, "--durations");
+  if (out_dir.empty()) out_dir = (fs::path(dir_a).lexically_normal().parent_path() / "compare").string();
+  ensure_output_directory(out_dir);
+
+  auto load = [](const std::string& dir) {
+    const fs::path json = fs::path(dir) / "mdp.json";
+    std::error_code ec;
+    if (!fs::exists(json, ec)) throw InputError(json.string(), 0, "", "not found (run `tradeoff run` first)");
+    return read_mdp_json(json.string());
+  };
+  const TriangularMdp mdp_a = load(dir_a), mdp_b = load(dir_b);
+  const FrontFile front_a = read_front_json((fs::path(dir_a) / "pareto.json").string());
+  const FrontFile front_b = read_front_json((fs::path(dir_b) / "pareto.json").string());
+  const Comparison c = compare_designs(mdp_a, front_a, mdp_b, front_b, bounds);
+
+  const fs::path out(out_dir);
+  write_file_atomically((out / "compare.md").string(), comparison_markdown(c));
+  {
+    AtomicFile csv((out / "compare.csv").string());
+    write_comparison_csv(c, csv.stream());
+    csv.commit();
+  }
+  fs::create_directories(out / "figures");
+  write_file_atomically((out / "figures" / "front_a.dat").string(), front_rows(front_a));
+  write_file_atomically((out / "figures" / "front_b.dat").string(), front_rows(front_b));
+  std::cout << comparison_markdown(c);
+  if (!no_figures) {
+    std::vector<Objective> objs = front_a.objectives;
+    for (const char* fmt : {"svg", "png"}) {
+      const fs::path fig = fs::absolute(out / "figures");
+      const GnuplotResult r = run_gnuplot(
+          (fs::path(gnuplot_scripts_dir()) / "compare_fronts.gp").string(),
+          {"fronta=" + gnuplot_quote((fig / "front_a.dat").string()), "frontb=" + gnuplot_quote((fig / "front_b.dat").string()),
+           "namea=" + gnuplot_quote(c.name_a), "nameb=" + gnuplot_quote(c.name_b),
+           "out=" + gnuplot_quote(std::string("compare_fronts.") + fmt), std::string("fmt='") + fmt + "'",
+           "cols=" + gnuplot_quote(front_columns(objs)), "names=" + gnuplot_quote(front_names(objs))},
+          fig.string(), (fig / "gnuplot.log").string());
+      if (!r.ok) {
+        std::cerr << "note: " << r.message << "\n";
+        break;
+      }
+    }
+  }
+  std::cout << "wrote " << (out / "compare.md").string() << "\n";
+  return kOk;
+}
+
+TRADEOFF_REGISTER_COMMAND("compare", "compare two designs' fronts under duration bounds (compare.md)", 70,
+                          run_compare);
+
+}  // namespace
+}  // namespace tradeoff::cli

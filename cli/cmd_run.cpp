@@ -1,0 +1,181 @@
+// `tradeoff run SCENARIO -o OUT`: the main job. Abstracts the scenario, exports every model
+// format, computes the exact Pareto front, builds the schedules sigma_on, sigma_off, "matched"
+// (cheapest at least as good as sigma_on) and "tradeoff" (minimum energy with P_targ >= 0.97),
+// validates each in closed loop, and writes OUT/report.md, CSV/JSON of everything and the
+// figures (docs/outputs.md lists every file). Summary on stdout, progress on stderr.
+#include <chrono>
+#include <filesystem>
+#include <fmt/format.h>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "abstraction/mdp_json.h"
+#include "abstraction/scenario_loader.h"
+#include "abstraction/simulation_setup.h"
+#include "cli/command.h"
+#include "cli/options.h"
+#include "cli/pipeline.h"
+#include "common/atomic_file.h"
+#include "common/input_error.h"
+#include "solver/objective.h"
+#include "solver/pareto_report.h"
+#include "solver/schedule.h"
+#include "validation/design_points.h"
+#include "validation/figures.h"
+#include "validation/monte_carlo.h"
+#include "validation/run_report.h"
+#include "validation/validation_files.h"
+
+namespace tradeoff::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+std::string read_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void write_design_points_csv(const std::vector<DesignPoint>& points, const std::string& path) {
+  AtomicFile f(path);
+  f.stream() << "schedule,feasible,P_targ,P_coll,E_energy,E_energy_loc,E_duration\n";
+  for (const DesignPoint& p : points)
+    f.stream() << p.name << ',' << (p.feasible ? "yes" : "no") << ',' << plain_decimal(p.values.p_targ) << ','
+               << plain_decimal(p.values.p_coll) << ',' << plain_decimal(p.values.energy_j) << ','
+               << plain_decimal(p.values.energy_loc_j) << ',' << plain_decimal(p.values.duration_s) << '\n';
+  f.commit();
+}
+
+int run_run(const std::vector<std::string>& args) {
+  po::options_description opts("options");
+  std::string scenario_path, out_dir;
+  AbstractionOptions ab;
+  std::uint64_t runs = 10000;
+  double tradeoff_p_targ = 0.97;
+  bool no_figures = false;
+  opts.add_options()
+      ("scenario", po::value(&scenario_path)->required(), "scenario YAML file")
+      ("output,o", po::value(&out_dir)->required(), "output directory OUT")
+      ("runs,R", po::value(&runs)->default_value(10000), "closed-loop validation runs per schedule")
+      ("tradeoff-p-targ", po::value(&tradeoff_p_targ)->default_value(0.97),
+       "the trade-off schedule: minimum energy with P_targ at least this")
+      ("no-figures", po::bool_switch(&no_figures), "write the figure data but do not run gnuplot");
+  add_abstraction_options(opts, ab);
+  po::positional_options_description pos;
+  pos.add("scenario", 1);
+  po::variables_map vm;
+  if (!parse_options("run", "SCENARIO -o OUT [options]", opts, pos, args, vm)) return kOk;
+  ab.seed_set = vm.count("seed") > 0;
+  if (runs == 0) throw InputError("command line", 0, "--runs", "expected at least one run");
+  if (!(tradeoff_p_targ >= 0.0 && tradeoff_p_targ <= 1.0))
+    throw InputError("command line", 0, "--tradeoff-p-targ", "expected a probability in [0, 1]");
+
+  const auto start = std::chrono::steady_clock::now();
+  const Scenario sc = load_scenario(scenario_path);
+  prepare_output_directory(out_dir, sc, ab.force);
+  const fs::path out(out_dir);
+  write_file_atomically((out / "scenario.yaml").string(), read_bytes(scenario_path));
+
+  // 1. Abstraction and every model format.
+  BuildStats stats;
+  const TriangularMdp mdp = abstract_scenario(sc, ab, &stats);
+  write_mdp_json(mdp, (out / "mdp.json").string());
+  write_all_exports(mdp, sc, out_dir);
+  const double t_abstract = seconds_since(start);
+
+  // 2. The front and the schedules to validate (every solver call is in compute_design_points).
+  const auto t1 = std::chrono::steady_clock::now();
+  DesignOptions dopt;
+  dopt.tradeoff_min_p_targ = tradeoff_p_targ;
+  dopt.threads = resolve_threads(ab.threads);
+  DesignAnalysis design = compute_design_points(mdp, scenario_objectives(sc), dopt);
+  design.report.scenario_name = sc.name;
+  design.report.scenario_hash = sc.source_hash;
+  {
+    AtomicFile csv((out / "pareto.csv").string());
+    write_pareto_csv(design.report, csv.stream());
+    csv.commit();
+    AtomicFile json((out / "pareto.json").string());
+    write_pareto_json(design.report, mdp, json.stream());
+    json.commit();
+  }
+  fs::create_directories(out / "schedules");
+  for (const DesignPoint& p : design.points)
+    write_schedule_csv(p.schedule, (out / "schedules" / (p.name + ".csv")).string());
+  write_design_points_csv(design.points, (out / "design_points.csv").string());
+  const double t_solve = seconds_since(t1);
+
+  // 3. Closed-loop validation of each schedule.
+  const auto t2 = std::chrono::steady_clock::now();
+  const SimulationSetup setup(sc);
+  MonteCarloOptions mc;
+  mc.runs = runs;
+  mc.seed = ab.seed_set ? ab.seed : sc.seed;
+  mc.threads = resolve_threads(ab.threads);
+  mc.show_progress = !ab.quiet;
+  std::vector<ValidationResult> results;
+  for (const DesignPoint& p : design.points) {
+    ValidationResult r = run_monte_carlo(sc, setup, p.schedule, p.values, mc);
+    r.name = p.name;
+    r.schedule_file = "schedules/" + p.name + ".csv";
+    results.push_back(std::move(r));
+  }
+  write_validation_outputs(results, sc, out_dir);
+  const double t_validate = seconds_since(t2);
+
+  // 4. Figures and the report.
+  FigureSet figures;
+  if (no_figures) {
+    write_workspace_data(sc, (out / "figures").string());
+    write_front_data(design.report, (out / "figures").string());
+  } else {
+    figures = make_run_figures(sc, design.report, results, out_dir);
+  }
+  RunReportInput in;
+  in.scenario = &sc;
+  in.mdp = &mdp;
+  in.design = &design;
+  in.validation = &results;
+  for (const std::string& f : figures.files)
+    if (f.size() > 4 && f.substr(f.size() - 4) == ".svg") in.figures.push_back(f);
+  write_file_atomically((out / "report.md").string(), run_report_markdown(in));
+
+  // Summary.
+  const ParetoReport& rep = design.report;
+  std::cout << fmt::format("{}: {} states, {} particles; {} Pareto vertices; sigma_on {}, sigma_off {}\n", sc.name,
+                           mdp.state_count(), mdp.particles(), rep.front.vertices.size(),
+                           rep.sigma_on->vertex >= 0 ? "a vertex" : (rep.sigma_on->pareto_optimal ? "Pareto optimal" : "dominated"),
+                           rep.sigma_off->vertex >= 0 ? "a vertex" : (rep.sigma_off->pareto_optimal ? "Pareto optimal" : "dominated"));
+  std::size_t outside = 0;
+  for (const ValidationResult& r : results) {
+    const auto bad = r.outside_interval();
+    outside += bad.size();
+    std::cout << fmt::format("  {:<10} P_targ {} (sim {})  P_coll {} (sim {})  E_energy {} J (sim {}){}\n", r.name,
+                             format_objective(Objective::p_targ, r.predicted.p_targ),
+                             format_objective(Objective::p_targ, r.p_targ.estimate),
+                             format_objective(Objective::p_coll, r.predicted.p_coll),
+                             format_objective(Objective::p_coll, r.p_coll.estimate),
+                             format_objective(Objective::e_energy, r.predicted.energy_j),
+                             format_objective(Objective::e_energy, r.energy_j.estimate),
+                             bad.empty() ? "" : fmt::format("  [{} outside 95% CI]", bad.size()));
+  }
+  for (const std::string& note : figures.notes) std::cerr << "note: " << note << "\n";
+  std::cout << fmt::format("{} predicted value(s) outside the 95% interval of {} runs\n", outside, runs);
+  std::cout << fmt::format("time: abstraction {:.2f} s, front + schedules {:.2f} s, validation {:.2f} s, total {:.2f} s\n",
+                           t_abstract, t_solve, t_validate, seconds_since(start));
+  std::cout << "wrote " << (out / "report.md").string() << "\n";
+  return kOk;
+}
+
+TRADEOFF_REGISTER_COMMAND("run", "the whole analysis: abstract, export, front, schedules, validation, report", 5,
+                          run_run);
+
+}  // namespace
+}  // namespace tradeoff::cli

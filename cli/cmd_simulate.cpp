@@ -1,0 +1,87 @@
+// `tradeoff simulate OUT --schedule FILE [--schedule FILE ...] [--runs R] [--seed S]`: the
+// closed-loop Monte-Carlo validation of schedules (schedule.csv files) on the continuous system
+// of OUT's scenario, beside the values the MDP (OUT/mdp.json) predicts. Writes
+// OUT/validation.json, OUT/validation.csv and OUT/trajectories/<name>.dat; prints the table.
+#include <filesystem>
+#include <fmt/format.h>
+#include <iostream>
+
+#include "abstraction/mdp_json.h"
+#include "abstraction/scenario_loader.h"
+#include "abstraction/simulation_setup.h"
+#include "cli/command.h"
+#include "cli/options.h"
+#include "common/input_error.h"
+#include "solver/schedule.h"
+#include "validation/monte_carlo.h"
+#include "validation/validation_files.h"
+
+namespace tradeoff::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+int run_simulate(const std::vector<std::string>& args) {
+  po::options_description opts("options");
+  std::string out_dir, scenario_path;
+  std::vector<std::string> schedule_files;
+  std::uint64_t runs = 10000, seed = 0;
+  unsigned threads = 0;
+  bool quiet = false;
+  opts.add_options()
+      ("out", po::value(&out_dir)->required(), "output directory OUT holding mdp.json")
+      ("schedule", po::value(&schedule_files)->required(), "schedule.csv to validate (repeatable)")
+      ("runs,R", po::value(&runs)->default_value(10000), "closed-loop runs per schedule")
+      ("seed", po::value(&seed), "random seed (default: the scenario's)")
+      ("scenario", po::value(&scenario_path), "scenario YAML (default: OUT/scenario.yaml)")
+      ("threads,j", po::value(&threads)->default_value(0), "worker threads (0 = every core)")
+      ("quiet,q", po::bool_switch(&quiet), "no progress display on stderr");
+  po::positional_options_description pos;
+  pos.add("out", 1);
+  po::variables_map vm;
+  if (!parse_options("simulate", "OUT --schedule FILE [--schedule FILE ...] [options]", opts, pos, args, vm))
+    return kOk;
+  if (runs == 0) throw InputError("command line", 0, "--runs", "expected at least one run");
+  if (scenario_path.empty()) scenario_path = (fs::path(out_dir) / "scenario.yaml").string();
+  std::error_code ec;
+  if (!fs::exists(scenario_path, ec))
+    throw InputError(scenario_path, 0, "", "scenario not found (give --scenario FILE)");
+  const Scenario sc = load_scenario(scenario_path);
+  const fs::path json = fs::path(out_dir) / "mdp.json";
+  if (!fs::exists(json, ec)) throw InputError(json.string(), 0, "", "not found (run `tradeoff abstract` first)");
+  const TriangularMdp mdp = read_mdp_json(json.string());
+  if (!mdp.provenance().scenario_hash.empty() && mdp.provenance().scenario_hash != sc.source_hash)
+    throw InputError(scenario_path, 0, "", "is not the scenario OUT/mdp.json was built from (hash " +
+                                               mdp.provenance().scenario_hash + ")");
+
+  const SimulationSetup setup(sc);
+  MonteCarloOptions mc;
+  mc.runs = runs;
+  mc.seed = vm.count("seed") ? seed : sc.seed;
+  mc.threads = resolve_threads(threads);
+  mc.show_progress = !quiet;
+  std::vector<ValidationResult> results;
+  for (const std::string& file : schedule_files) {
+    const Schedule schedule = read_schedule_csv(file);
+    if (schedule.waypoints() != mdp.waypoints())
+      throw InputError(file, 0, "i", fmt::format("the schedule has {} decision points, the MDP {}",
+                                                 schedule.waypoints(), mdp.waypoints()));
+    ValidationResult r = run_monte_carlo(sc, setup, schedule, evaluate_schedule(mdp, schedule), mc);
+    r.name = fs::path(file).stem().string();
+    r.schedule_file = file;
+    results.push_back(std::move(r));
+  }
+  write_validation_outputs(results, sc, out_dir);
+  std::cout << validation_table(results);
+  std::size_t outside = 0;
+  for (const ValidationResult& r : results) outside += r.outside_interval().size();
+  std::cout << fmt::format("{} predicted value(s) outside their 95% interval\nwrote {}\n", outside,
+                           (fs::path(out_dir) / "validation.json").string());
+  return kOk;
+}
+
+TRADEOFF_REGISTER_COMMAND("simulate", "closed-loop Monte-Carlo validation of schedules (OUT/validation.json)", 50,
+                          run_simulate);
+
+}  // namespace
+}  // namespace tradeoff::cli

@@ -1,0 +1,5 @@
+tradeoff_test(confidence_interval_test confidence_interval_test.cpp tradeoff_validation)
+tradeoff_test(closed_loop_robot_test closed_loop_robot_test.cpp tradeoff_validation)
+tradeoff_test(design_comparison_test design_comparison_test.cpp tradeoff_validation)
+tradeoff_test(figures_test figures_test.cpp tradeoff_validation)
+tradeoff_test(run_command_test run_command_test.cpp tradeoff_validation)

@@ -1,0 +1,194 @@
+// Closed-loop validation on cases with known answers: zero noise (certain outcomes, the exact
+// deterministic energy), one step beside a half-plane (the normal tail), the action draw, and
+// bit-identical results for any thread count.
+#include "validation/closed_loop_robot.h"
+
+#include <cmath>
+#include <gtest/gtest.h>
+#include <sstream>
+
+#include "../abstraction/scenario_fixtures.h"
+#include "abstraction/mdp_builder.h"
+#include "abstraction/scenario_loader.h"
+#include "abstraction/simulation_setup.h"
+#include "common/input_error.h"
+#include "solver/policy.h"
+#include "solver/reference_schedules.h"
+#include "solver/schedule.h"
+#include "validation/monte_carlo.h"
+#include "validation/validation_files.h"
+
+namespace tradeoff {
+namespace {
+
+using testing::scenario_yaml;
+
+BuildOptions quiet_build() {
+  BuildOptions o;
+  o.threads = 1;
+  o.show_progress = false;
+  return o;
+}
+
+Schedule reference(const TriangularMdp& mdp, bool on) {
+  return schedule_from_policy(mdp, Policy::deterministic(mdp, on ? sigma_on_choices(mdp) : sigma_off_choices(mdp)));
+}
+
+Scenario noiseless() {
+  Scenario sc = load_scenario_text(scenario_yaml({{"abstraction", "{particles: 20, seed: 1}"}}), "fixture.yaml");
+  sc.sigma_w = 0.0;
+  sc.odometry.sigma = 0.0;
+  sc.localization.sigma = 0.0;
+  return sc;
+}
+
+TEST(DrawAction, FollowsTheCumulativeDistributionInColumnOrder) {
+  Schedule s(2);
+  s.set_probability(1, 0, Action::off, 0.25);
+  s.set_probability(1, 0, Action::sbo, 0.75);
+  EXPECT_EQ(draw_action(s, 1, 0, 1e-9), Action::off);
+  EXPECT_EQ(draw_action(s, 1, 0, 0.25), Action::off);
+  EXPECT_EQ(draw_action(s, 1, 0, 0.2500001), Action::sbo);
+  EXPECT_EQ(draw_action(s, 1, 0, 1.0), Action::sbo);
+  EXPECT_THROW(draw_action(s, 0, 0, 0.5), InputError);  // all zero
+}
+
+// Without noise, sigma_off drives the noise-free chain: it reaches the target surely, never
+// collides, and costs exactly base power x sum_i Delta t_i with no localization energy.
+TEST(ClosedLoopRobot, ZeroNoiseSigmaOffIsCertainAndCostsTheDeterministicEnergy) {
+  const Scenario sc = noiseless();
+  const SimulationSetup setup(sc);
+  const TriangularMdp mdp = build_mdp(sc, quiet_build());
+  const RobotOutcome out = simulate_robot(sc, setup, reference(mdp, false), 7, 0);
+  EXPECT_TRUE(out.reached_target);
+  EXPECT_FALSE(out.collided);
+  std::uint64_t steps = 0;
+  for (int i = 1; i <= sc.waypoint_count(); ++i) steps += setup.chain.law(i).delta_steps;
+  EXPECT_EQ(out.steps_total, steps);
+  EXPECT_EQ(out.steps_on, 0u);
+  EXPECT_EQ(out.energy_loc_j(sc), 0.0);
+  EXPECT_NEAR(out.energy_j(sc), sc.base_power_w * sc.dt_s * static_cast<double>(steps), 1e-9);
+
+  MonteCarloOptions mc;
+  mc.runs = 50;
+  const Schedule off = reference(mdp, false);
+  const ValidationResult r = run_monte_carlo(sc, setup, off, evaluate_schedule(mdp, off), mc);
+  EXPECT_EQ(r.targ_count, 50u);
+  EXPECT_EQ(r.p_targ.estimate, 1.0);
+  EXPECT_EQ(r.energy_j.half_width(), 0.0);
+  EXPECT_TRUE(r.outside_interval().empty()) << validation_table({r});
+}
+
+// sigma_on without noise follows the nominal on-chain, so it reaches the target surely and its
+// time matches the MDP's prediction (every law ends by its trigger at the nominal step).
+TEST(ClosedLoopRobot, ZeroNoiseSigmaOnMatchesThePrediction) {
+  const Scenario sc = noiseless();
+  const SimulationSetup setup(sc);
+  const TriangularMdp mdp = build_mdp(sc, quiet_build());
+  const Schedule on = reference(mdp, true);
+  const RobotOutcome out = simulate_robot(sc, setup, on, 7, 3);
+  const ObjectiveValues predicted = evaluate_schedule(mdp, on);
+  EXPECT_TRUE(out.reached_target);
+  EXPECT_EQ(predicted.p_targ, 1.0);
+  EXPECT_EQ(out.steps_on, out.steps_total);
+  EXPECT_NEAR(out.duration_s(sc), predicted.duration_s, 1e-9);
+  EXPECT_NEAR(out.energy_j(sc), predicted.energy_j, 1e-9);
+  EXPECT_NEAR(out.energy_loc_j(sc), predicted.energy_loc_j, 1e-9);
+}
+
+// One integration step of the linear system whose waypoint is where it stands: the position
+// after the step is x0 + sigma_w sqrt(dt) xi, so P_coll for the half-plane x > x0 + d is
+// 1 - Phi(d / (sigma_w sqrt(dt))) (the same case as the abstraction's test, here in closed loop).
+TEST(ClosedLoopRobot, HalfPlaneCollisionMatchesTheClosedForm) {
+  const double sigma_w = 0.1, dt = 1.0, d = 0.0842;
+  Scenario sc = load_scenario_text(
+      scenario_yaml({{"model", "linear2d"},
+                     {"dt", "1.0"},
+                     {"odometry", "{sigma: 0.2, rate_hz: 0.5}"},
+                     {"localization", "{sigma: 0.03, rate_hz: 0.5}"},
+                     {"controller", "{eps_mean_m: 100, eps_var: 1000, timeout_s: 100, reach_radius_m: 50}"},
+                     {"obstacles", "[{polygon: [[5.0842, 0.1], [9.9, 0.1], [9.9, 9.9], [5.0842, 9.9]]}]"},
+                     {"initial_state", "[5.0, 5.0]"},
+                     {"waypoints", "[[5.0, 5.0]]"},
+                     {"target", "[[4.0, 4.0], [5.05, 4.0], [5.05, 6.0], [4.0, 6.0]]"},
+                     {"abstraction", "{particles: 100, seed: 9}"}}),
+      "halfplane.yaml");
+  sc.sigma_w = sigma_w;
+  const SimulationSetup setup(sc);
+  ASSERT_EQ(setup.chain.law(1).delta_steps, 1);
+  Schedule s(1);
+  s.set_probability(0, 0, Action::off, 1.0);
+  s.set_probability(1, 0, Action::end, 1.0);
+  s.set_probability(1, 1, Action::end, 1.0);
+  MonteCarloOptions mc;
+  mc.runs = 40000;
+  mc.threads = 2;
+  mc.seed = 11;
+  const ValidationResult r = run_monte_carlo(sc, setup, s, ObjectiveValues{}, mc);
+  const double p = 0.5 * std::erfc(d / (sigma_w * std::sqrt(dt)) / std::sqrt(2.0));
+  const double se = std::sqrt(p * (1 - p) / mc.runs);
+  EXPECT_NEAR(r.p_coll.estimate, p, 4 * se) << "closed form " << p;
+  EXPECT_TRUE(r.p_coll.contains(p) || std::abs(r.p_coll.estimate - p) < 4 * se);
+  EXPECT_NEAR(r.duration_s.estimate, dt, 1e-12);  // one step, collided or not
+  EXPECT_EQ(r.duration_s.half_width(), 0.0);
+}
+
+TEST(MonteCarlo, IsIdenticalForAnyThreadCount) {
+  const Scenario sc = load_scenario_text(scenario_yaml({{"abstraction", "{particles: 50, seed: 1}"}}), "fixture.yaml");
+  const SimulationSetup setup(sc);
+  const TriangularMdp mdp = build_mdp(sc, quiet_build());
+  // A randomized schedule: an even mix of sigma_on and sigma_off wherever both act.
+  const Schedule on = reference(mdp, true), off = reference(mdp, false);
+  Schedule mix(mdp.waypoints());
+  for (int i = 0; i <= mdp.waypoints(); ++i)
+    for (int j = 0; j <= i; ++j)
+      for (Action a : Schedule::kActions)
+        mix.set_probability(i, j, a, 0.5 * on.probability(i, j, a) + 0.5 * off.probability(i, j, a));
+  auto text = [&](unsigned threads) {
+    MonteCarloOptions mc;
+    mc.runs = 300;
+    mc.threads = threads;
+    mc.recorded_runs = 5;
+    const ValidationResult r = run_monte_carlo(sc, setup, mix, ObjectiveValues{}, mc);
+    std::ostringstream out;
+    write_validation_json({r}, sc, out);
+    write_trajectory_data(r, out);
+    return out.str();
+  };
+  const std::string one = text(1);
+  EXPECT_EQ(one, text(3));
+  EXPECT_EQ(one, text(2));
+}
+
+// The recorded trajectory starts at x~_0 with localization on and shows every status a
+// schedule with an sbo passes through.
+TEST(ClosedLoopRobot, RecordsTrajectoriesWithTheLocalizationStatus) {
+  const Scenario sc = load_scenario_text(
+      scenario_yaml({{"waypoints", "[[2.0, 1.6], [2.5, 2.2], [3.0, 2.4], [3.5, 2.7], [4.0, 3.0]]"},
+                     {"abstraction", "{particles: 50, seed: 1}"}}),
+      "fixture.yaml");
+  const SimulationSetup setup(sc);
+  const TriangularMdp mdp = build_mdp(sc, quiet_build());
+  Schedule s = reference(mdp, false);
+  // off at s_0^0, then sbo at s_1^0 if offered.
+  if (setup.chain.sbo_target(1, setup.boot_steps) < 0) GTEST_SKIP() << "no sbo in this geometry";
+  s.set_probability(1, 0, Action::off, 0.0);
+  s.set_probability(1, 0, Action::sbo, 1.0);
+  std::vector<TrajectoryPoint> trace;
+  const RobotOutcome out = simulate_robot(sc, setup, s, 1, 0, &trace, 4);
+  ASSERT_GT(trace.size(), 2u);
+  EXPECT_EQ(trace.front().time_s, 0.0);
+  EXPECT_EQ(trace.front().x_m, sc.initial_state[0]);
+  bool seen[3] = {false, false, false};
+  for (const TrajectoryPoint& p : trace) seen[static_cast<int>(p.status)] = true;
+  EXPECT_TRUE(seen[0] && seen[1]) << "off and booting";
+  if (!out.collided) {
+    EXPECT_TRUE(seen[2]) << "on after the boot";
+  }
+  EXPECT_NEAR(trace.back().time_s, out.duration_s(sc), 1e-9);
+  EXPECT_GT(out.steps_boot, 0u);
+  EXPECT_LE(out.steps_boot, static_cast<std::uint64_t>(setup.boot_steps));
+}
+
+}  // namespace
+}  // namespace tradeoff

@@ -1,0 +1,227 @@
+#include "validation/design_comparison.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "common/input_error.h"
+#include "solver/front_lp.h"
+#include "solver/pareto_report.h"
+#include "solver/query.h"
+
+namespace tradeoff {
+namespace {
+
+ObjectiveValues values_from(const nlohmann::json& j, const std::string& path) {
+  ObjectiveValues v;
+  for (Objective o : all_objectives()) {
+    if (!j.contains(objective_name(o)) || !j[objective_name(o)].is_number())
+      throw InputError(path, 0, objective_name(o), "expected a number in the vertex values");
+    v.set(o, j[objective_name(o)].get<double>());
+  }
+  return v;
+}
+
+std::vector<Constraint> duration_constraints(const DurationBound& b) {
+  std::vector<Constraint> c = {{Objective::e_duration, Relation::at_most, b.duration_s}};
+  if (b.equality) c.push_back({Objective::e_duration, Relation::at_least, b.duration_s});
+  return c;
+}
+
+DesignAnswer answer(const TriangularMdp& mdp, const DurationBound& bound) {
+  DesignAnswer a;
+  Query qt;
+  qt.optimize = Objective::p_targ;
+  qt.maximize = true;
+  qt.constraints = duration_constraints(bound);
+  const QueryResult rt = solve_query(mdp, qt);
+  if (rt.status != QueryStatus::optimal) return a;
+  a.feasible = true;
+  a.p_targ_max = rt.values.p_targ;
+  Query qc;
+  qc.optimize = Objective::p_coll;
+  qc.constraints = duration_constraints(bound);
+  const QueryResult rc = solve_query(mdp, qc);
+  a.p_coll_min = rc.status == QueryStatus::optimal ? rc.values.p_coll : rt.values.p_coll;
+  Query qe;
+  qe.optimize = Objective::e_energy;
+  qe.constraints = duration_constraints(bound);
+  qe.constraints.push_back({Objective::p_targ, Relation::at_least, a.p_targ_max - 1e-9});
+  const QueryResult re = solve_query(mdp, qe);
+  const ObjectiveValues& best = re.status == QueryStatus::optimal ? re.values : rt.values;
+  a.energy_j = best.energy_j;
+  a.p_coll_at_best = best.p_coll;
+  a.duration_s = best.duration_s;
+  return a;
+}
+
+std::string verdict(const DesignAnswer& a, const DesignAnswer& b) {
+  if (!a.feasible && !b.feasible) return "neither feasible";
+  if (!b.feasible) return "only A feasible";
+  if (!a.feasible) return "only B feasible";
+  const double tp = 1e-9, te = 1e-6;
+  const int ta = a.p_targ_max > b.p_targ_max + tp ? 1 : (b.p_targ_max > a.p_targ_max + tp ? -1 : 0);
+  const int ca = a.p_coll_min < b.p_coll_min - tp ? 1 : (b.p_coll_min < a.p_coll_min - tp ? -1 : 0);
+  const int ea = a.energy_j < b.energy_j - te ? 1 : (b.energy_j < a.energy_j - te ? -1 : 0);
+  const bool a_ge = ta >= 0 && ca >= 0 && ea >= 0, b_ge = ta <= 0 && ca <= 0 && ea <= 0;
+  if (a_ge && b_ge) return "equal";
+  if (a_ge) return "A dominates";
+  if (b_ge) return "B dominates";
+  return "trade-off";
+}
+
+// Vertices of `y` weakly dominated by the downward closure of `x`'s vertices, in costs
+// normalized by the joint range of both fronts.
+std::size_t dominated_count(const FrontFile& x, const FrontFile& y, const std::vector<Objective>& objs) {
+  std::vector<double> lo(objs.size(), INFINITY), hi(objs.size(), -INFINITY);
+  for (const FrontFile* f : {&x, &y})
+    for (const ObjectiveValues& v : f->vertices)
+      for (std::size_t k = 0; k < objs.size(); ++k) {
+        lo[k] = std::min(lo[k], v.cost(objs[k]));
+        hi[k] = std::max(hi[k], v.cost(objs[k]));
+      }
+  auto norm = [&](const ObjectiveValues& v) {
+    CostPoint p(objs.size());
+    for (std::size_t k = 0; k < objs.size(); ++k) {
+      const double r = hi[k] - lo[k];
+      p[k] = r > 0 ? (v.cost(objs[k]) - lo[k]) / r : 0.0;
+    }
+    return p;
+  };
+  std::vector<CostPoint> pts;
+  for (const ObjectiveValues& v : x.vertices) pts.push_back(norm(v));
+  std::size_t n = 0;
+  if (pts.empty()) return 0;
+  for (const ObjectiveValues& v : y.vertices) n += in_downward_closure(pts, norm(v), 1e-9) ? 1 : 0;
+  return n;
+}
+
+std::string p4(double v) { return fmt::format("{:.4f}", v); }
+
+}  // namespace
+
+FrontFile read_front_json(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, 0, "", "cannot be read (run `tradeoff run` or `tradeoff pareto` first)");
+  nlohmann::json root;
+  try {
+    root = nlohmann::json::parse(in);
+  } catch (const std::exception& e) {
+    throw InputError(path, 0, "", std::string("not valid JSON: ") + e.what());
+  }
+  FrontFile f;
+  f.scenario_name = root.value("scenario_name", std::string());
+  if (!root.contains("objectives") || !root["objectives"].is_array())
+    throw InputError(path, 0, "objectives", "expected an array of objective names");
+  std::vector<std::string> names;
+  for (const auto& n : root["objectives"]) names.push_back(n.get<std::string>());
+  f.objectives = parse_objectives(names, path, "objectives");
+  if (!root.contains("vertices") || !root["vertices"].is_array())
+    throw InputError(path, 0, "vertices", "expected an array");
+  for (const auto& v : root["vertices"]) f.vertices.push_back(values_from(v.at("values"), path));
+  if (root.contains("sigma_on") && root["sigma_on"].is_object()) f.sigma_on = values_from(root["sigma_on"]["values"], path);
+  if (root.contains("sigma_off") && root["sigma_off"].is_object())
+    f.sigma_off = values_from(root["sigma_off"]["values"], path);
+  return f;
+}
+
+std::string DurationBound::text() const {
+  return fmt::format("E_duration {} {} s", equality ? "=" : "<=", plain_decimal(duration_s, 6));
+}
+
+std::vector<DurationBound> parse_duration_bounds(const std::string& text, const std::string& field) {
+  std::vector<DurationBound> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    DurationBound b;
+    std::string num = item;
+    if (num.rfind("<=", 0) == 0) {
+      num = num.substr(2);
+    } else if (num.rfind("=", 0) == 0) {
+      b.equality = true;
+      num = num.substr(1);
+    }
+    try {
+      std::size_t used = 0;
+      b.duration_s = std::stod(num, &used);
+      if (used != num.size() || !(b.duration_s > 0)) throw std::invalid_argument("");
+    } catch (const std::exception&) {
+      throw InputError("command line", 0, field, "expected bounds like <=130,<=120,=90 (seconds), got \"" + item + "\"");
+    }
+    out.push_back(b);
+  }
+  if (out.empty()) throw InputError("command line", 0, field, "no bound given");
+  return out;
+}
+
+Comparison compare_designs(const TriangularMdp& mdp_a, const FrontFile& front_a, const TriangularMdp& mdp_b,
+                           const FrontFile& front_b, const std::vector<DurationBound>& bounds) {
+  Comparison c;
+  c.name_a = front_a.scenario_name;
+  c.name_b = front_b.scenario_name;
+  for (const DurationBound& b : bounds) {
+    ComparisonRow row;
+    row.bound = b;
+    row.a = answer(mdp_a, b);
+    row.b = answer(mdp_b, b);
+    row.verdict = verdict(row.a, row.b);
+    c.rows.push_back(row);
+  }
+  // Compare the fronts on the objectives both optimize.
+  std::vector<Objective> common;
+  for (Objective o : front_a.objectives)
+    if (std::find(front_b.objectives.begin(), front_b.objectives.end(), o) != front_b.objectives.end()) common.push_back(o);
+  c.a_vertices = front_a.vertices.size();
+  c.b_vertices = front_b.vertices.size();
+  c.a_dominated_by_b = dominated_count(front_b, front_a, common);
+  c.b_dominated_by_a = dominated_count(front_a, front_b, common);
+  return c;
+}
+
+std::string comparison_markdown(const Comparison& c) {
+  std::string s = fmt::format("# Design comparison: A = {}, B = {}\n\n", c.name_a, c.name_b);
+  s += "For each bound on the expected duration: the largest P_targ, the smallest P_coll, and the least "
+       "E_energy among the schedules reaching that P_targ (with its P_coll), each an exact LP over the "
+       "design's MDP.\n\n";
+  s += "| duration bound | design | max P_targ | min P_coll | E_energy [J] at max P_targ | P_coll there | "
+       "E_duration [s] there | verdict |\n|---|---|---:|---:|---:|---:|---:|---|\n";
+  for (const ComparisonRow& r : c.rows)
+    for (int k = 0; k < 2; ++k) {
+      const DesignAnswer& d = k == 0 ? r.a : r.b;
+      const std::string name = fmt::format("{} {}", k == 0 ? "A" : "B", k == 0 ? c.name_a : c.name_b);
+      if (!d.feasible)
+        s += fmt::format("| {} | {} | infeasible | | | | | {} |\n", r.bound.text(), name, k == 0 ? r.verdict : "");
+      else
+        s += fmt::format("| {} | {} | {} | {} | {:.1f} | {} | {:.1f} | {} |\n", r.bound.text(), name, p4(d.p_targ_max),
+                         p4(d.p_coll_min), d.energy_j, p4(d.p_coll_at_best), d.duration_s, k == 0 ? r.verdict : "");
+    }
+  s += fmt::format("\nFronts: {} of A's {} vertices are weakly dominated by B's front; {} of B's {} vertices by A's "
+                   "front.\n",
+                   c.a_dominated_by_b, c.a_vertices, c.b_dominated_by_a, c.b_vertices);
+  if (c.b_dominated_by_a == c.b_vertices && c.a_dominated_by_b < c.a_vertices)
+    s += "A dominates B: every achievable trade-off of B is matched or beaten by A.\n";
+  else if (c.a_dominated_by_b == c.a_vertices && c.b_dominated_by_a < c.b_vertices)
+    s += "B dominates A: every achievable trade-off of A is matched or beaten by B.\n";
+  else
+    s += "Neither front dominates the other everywhere.\n";
+  return s;
+}
+
+void write_comparison_csv(const Comparison& c, std::ostream& out) {
+  out << "bound,design,scenario,feasible,max_P_targ,min_P_coll,E_energy_at_max_P_targ,P_coll_at_max_P_targ,"
+         "E_duration_at_max_P_targ,verdict\n";
+  for (const ComparisonRow& r : c.rows)
+    for (int k = 0; k < 2; ++k) {
+      const DesignAnswer& d = k == 0 ? r.a : r.b;
+      out << '"' << r.bound.text() << "\"," << (k == 0 ? "A" : "B") << ',' << (k == 0 ? c.name_a : c.name_b) << ','
+          << (d.feasible ? "yes" : "no") << ',' << plain_decimal(d.p_targ_max) << ',' << plain_decimal(d.p_coll_min)
+          << ',' << plain_decimal(d.energy_j) << ',' << plain_decimal(d.p_coll_at_best) << ','
+          << plain_decimal(d.duration_s) << ',' << r.verdict << '\n';
+    }
+}
+
+}  // namespace tradeoff

@@ -1,0 +1,69 @@
+#include "validation/design_points.h"
+
+#include <fmt/format.h>
+
+#include "solver/pareto_front.h"
+#include "solver/policy.h"
+#include "solver/query.h"
+#include "solver/reference_schedules.h"
+
+namespace tradeoff {
+namespace {
+
+DesignPoint from_policy(const TriangularMdp& mdp, std::string name, std::string description, const Policy& policy) {
+  DesignPoint p;
+  p.name = std::move(name);
+  p.description = std::move(description);
+  p.schedule = schedule_from_policy(mdp, policy);
+  p.values = evaluate_schedule(mdp, p.schedule);
+  return p;
+}
+
+DesignPoint from_query(const TriangularMdp& mdp, std::string name, const Query& q, const std::string& what) {
+  const QueryResult r = solve_query(mdp, q);
+  if (r.status == QueryStatus::optimal) return from_policy(mdp, std::move(name), what, r.policy);
+  DesignPoint p = from_policy(mdp, std::move(name),
+                              what + fmt::format(" — infeasible; the closest achievable point (every "
+                                                 "constraint relaxed by {:.4g} of its range)",
+                                                 r.relaxation),
+                              r.closest_policy);
+  p.feasible = false;
+  return p;
+}
+
+}  // namespace
+
+DesignAnalysis compute_design_points(const TriangularMdp& mdp, const std::vector<Objective>& objectives,
+                                     const DesignOptions& options) {
+  ParetoOptions po;
+  po.threads = options.threads;
+  po.tolerance = options.tolerance;
+  DesignAnalysis a{make_pareto_report(mdp, compute_pareto_front(mdp, objectives, po)), {}};
+  const ObjectiveValues on = a.report.sigma_on->values;
+
+  a.points.push_back(from_policy(mdp, "sigma_on", "localization on at every waypoint (`on` at every s_i^i)",
+                                 Policy::deterministic(mdp, a.report.sigma_on->choice)));
+  a.points.push_back(from_policy(mdp, "sigma_off", "localization never used after the start (`off` everywhere)",
+                                 Policy::deterministic(mdp, a.report.sigma_off->choice)));
+  {
+    // A hair of slack so that sigma_on itself is feasible despite LP rounding.
+    Query q;
+    q.optimize = Objective::e_energy;
+    q.constraints = {{Objective::p_targ, Relation::at_least, on.p_targ - 1e-9},
+                     {Objective::p_coll, Relation::at_most, on.p_coll + 1e-9}};
+    a.points.push_back(from_query(mdp, "matched", q,
+                                  fmt::format("minimum E_energy with P_targ >= {:.4f} and P_coll <= {:.4f} "
+                                              "(sigma_on's)",
+                                              on.p_targ, on.p_coll)));
+  }
+  {
+    Query q;
+    q.optimize = Objective::e_energy;
+    q.constraints = {{Objective::p_targ, Relation::at_least, options.tradeoff_min_p_targ}};
+    a.points.push_back(from_query(mdp, "tradeoff", q,
+                                  fmt::format("minimum E_energy with P_targ >= {}", options.tradeoff_min_p_targ)));
+  }
+  return a;
+}
+
+}  // namespace tradeoff

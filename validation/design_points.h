@@ -1,0 +1,39 @@
+// The schedules `tradeoff run` validates and reports, chosen on the solver's front: sigma_on,
+// sigma_off, the cheapest point at least as good as sigma_on in P_targ and P_coll ("matched"),
+// and one trade-off point (minimum energy with P_targ >= 0.97, or the closest feasible). Every
+// call into the solver that `run` makes goes through compute_design_points.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "abstraction/triangular_mdp.h"
+#include "solver/objective.h"
+#include "solver/pareto_report.h"
+#include "solver/schedule.h"
+
+namespace tradeoff {
+
+struct DesignPoint {
+  std::string name;         // "sigma_on", "sigma_off", "matched", "tradeoff"
+  std::string description;  // how it was chosen, for the report
+  Schedule schedule;
+  ObjectiveValues values;   // the schedule evaluated on the MDP
+  bool feasible = true;     // false: the query was infeasible and this is the closest point
+};
+
+struct DesignOptions {
+  double tradeoff_min_p_targ = 0.97;
+  unsigned threads = 1;
+  double tolerance = 1e-9;  // Pareto facet tolerance (docs/solver.md)
+};
+
+struct DesignAnalysis {
+  ParetoReport report;              // front + sigma_on / sigma_off placement
+  std::vector<DesignPoint> points;  // in the order above
+};
+
+DesignAnalysis compute_design_points(const TriangularMdp& mdp, const std::vector<Objective>& objectives,
+                                     const DesignOptions& options);
+
+}  // namespace tradeoff

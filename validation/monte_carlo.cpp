@@ -1,0 +1,104 @@
+#include "validation/monte_carlo.h"
+
+#include <atomic>
+#include <cmath>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include "common/progress.h"
+
+namespace tradeoff {
+
+const Interval& ValidationResult::simulated(Objective o) const {
+  switch (o) {
+    case Objective::p_targ: return p_targ;
+    case Objective::p_coll: return p_coll;
+    case Objective::e_energy: return energy_j;
+    case Objective::e_energy_loc: return energy_loc_j;
+    case Objective::e_duration: return duration_s;
+  }
+  return p_targ;
+}
+
+std::vector<Objective> ValidationResult::outside_interval() const {
+  std::vector<Objective> out;
+  for (Objective o : all_objectives())
+    if (!simulated(o).contains(predicted.get(o))) out.push_back(o);
+  return out;
+}
+
+namespace {
+
+// Mean and sum of squared deviations of per-run values, summed in run order (deterministic).
+Interval mean_of(const std::vector<double>& v) {
+  double sum = 0.0;
+  for (double x : v) sum += x;
+  const double mean = sum / static_cast<double>(v.size());
+  double ss = 0.0;
+  for (double x : v) ss += (x - mean) * (x - mean);
+  return mean_interval(mean, ss, v.size());
+}
+
+}  // namespace
+
+ValidationResult run_monte_carlo(const Scenario& sc, const SimulationSetup& setup, const Schedule& schedule,
+                                 const ObjectiveValues& predicted, const MonteCarloOptions& options) {
+  const std::uint64_t R = options.runs;
+  if (R == 0) throw std::invalid_argument("run_monte_carlo: zero runs");
+  std::vector<RobotOutcome> outcomes(R);
+  ValidationResult res;
+  res.runs = R;
+  res.seed = options.seed;
+  res.predicted = predicted;
+  const std::size_t recorded = static_cast<std::size_t>(std::min<std::uint64_t>(options.recorded_runs, R));
+  res.trajectories.resize(recorded);
+  const int decimation = std::max(1, static_cast<int>(std::lround(options.record_interval_s / sc.dt_s)));
+
+  Progress::set_enabled(options.show_progress);
+  Progress progress("validation: robots simulated", R, "runs");
+  const std::uint64_t chunk = 64;
+  std::atomic<std::uint64_t> next{0};
+  std::mutex error_mutex;
+  std::exception_ptr error;
+  auto worker = [&]() {
+    try {
+      for (std::uint64_t begin; (begin = next.fetch_add(chunk)) < R;) {
+        const std::uint64_t end = std::min(R, begin + chunk);
+        for (std::uint64_t r = begin; r < end; ++r)
+          outcomes[r] = simulate_robot(sc, setup, schedule, options.seed, r,
+                                       r < recorded ? &res.trajectories[r] : nullptr, decimation);
+        progress.advance(end - begin);
+      }
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(error_mutex);
+      if (!error) error = std::current_exception();
+      next = R;
+    }
+  };
+  std::vector<std::thread> pool;
+  const unsigned threads = std::max(1u, options.threads);
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+
+  std::vector<double> e(R), el(R), d(R);
+  for (std::uint64_t r = 0; r < R; ++r) {
+    const RobotOutcome& o = outcomes[r];
+    res.targ_count += o.reached_target ? 1 : 0;
+    res.coll_count += o.collided ? 1 : 0;
+    res.timeouts += o.timeouts;
+    e[r] = o.energy_j(sc);
+    el[r] = o.energy_loc_j(sc);
+    d[r] = o.duration_s(sc);
+  }
+  res.p_targ = wilson_interval(res.targ_count, R);
+  res.p_coll = wilson_interval(res.coll_count, R);
+  res.energy_j = mean_of(e);
+  res.energy_loc_j = mean_of(el);
+  res.duration_s = mean_of(d);
+  return res;
+}
+
+}  // namespace tradeoff

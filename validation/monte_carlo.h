@@ -1,0 +1,50 @@
+// The closed-loop Monte-Carlo validation of one schedule: R independent robots
+// (simulate_robot), run in parallel with one random stream per robot, so the result is
+// byte-identical for any thread count. Gives the empirical objectives with 95% intervals
+// (Wilson for P_targ / P_coll, Student-t for the expected energies and duration) beside the
+// schedule's values predicted on the MDP, and keeps the first runs' trajectories for figures.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "abstraction/scenario.h"
+#include "abstraction/simulation_setup.h"
+#include "solver/objective.h"
+#include "solver/schedule.h"
+#include "validation/closed_loop_robot.h"
+#include "validation/confidence_interval.h"
+
+namespace tradeoff {
+
+struct MonteCarloOptions {
+  std::uint64_t runs = 10000;
+  std::uint64_t seed = 1;
+  unsigned threads = 1;
+  std::size_t recorded_runs = 100;  // trajectories kept for the figures (the first runs)
+  double record_interval_s = 0.1;   // trajectory decimation: one point per this much time
+  bool show_progress = false;
+};
+
+struct ValidationResult {
+  std::string name;           // e.g. "sigma_on"
+  std::string schedule_file;  // as given (may be empty)
+  std::uint64_t runs = 0;
+  std::uint64_t seed = 0;
+  ObjectiveValues predicted;  // the schedule evaluated on the MDP
+  std::uint64_t targ_count = 0, coll_count = 0, timeouts = 0;
+  Interval p_targ, p_coll, energy_j, energy_loc_j, duration_s;  // simulated, with 95% intervals
+  std::vector<std::vector<TrajectoryPoint>> trajectories;
+
+  const Interval& simulated(Objective o) const;
+  // Objectives (all five) whose prediction lies outside the simulated 95% interval.
+  std::vector<Objective> outside_interval() const;
+};
+
+// Throws InputError if the schedule does not fit the scenario (waypoint count, an action not
+// offered where the robot is).
+ValidationResult run_monte_carlo(const Scenario& sc, const SimulationSetup& setup, const Schedule& schedule,
+                                 const ObjectiveValues& predicted, const MonteCarloOptions& options);
+
+}  // namespace tradeoff

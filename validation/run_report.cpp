@@ -1,0 +1,120 @@
+#include "validation/run_report.h"
+
+#include <algorithm>
+#include <fmt/format.h>
+
+#include "validation/validation_files.h"
+
+namespace tradeoff {
+namespace {
+
+std::string saved(double v, double reference) {
+  if (!(reference > 0.0)) return "-";
+  return fmt::format("{:.1f}", 100.0 * (1.0 - v / reference));
+}
+
+}  // namespace
+
+Objective fourth_table_column(const std::vector<Objective>& objectives) {
+  return std::find(objectives.begin(), objectives.end(), Objective::e_duration) != objectives.end()
+             ? Objective::e_duration
+             : Objective::e_energy_loc;
+}
+
+std::string pareto_markdown_table(const ParetoReport& report, double min_p_targ) {
+  const Objective fourth = fourth_table_column(report.front.objectives);
+  const bool dur = fourth == Objective::e_duration;
+  const ObjectiveValues* on = report.sigma_on ? &report.sigma_on->values : nullptr;
+  std::string s = fmt::format("| schedule | P_targ | P_coll | E_energy [J] | {} | E_energy saved [%] | {} saved [%] | note |\n"
+                              "|---|---:|---:|---:|---:|---:|---:|---|\n",
+                              dur ? "E_duration [s]" : "E_energy_loc [J]", dur ? "E_duration" : "E_energy_loc");
+  auto row = [&](const std::string& name, const ObjectiveValues& v, const std::string& note) {
+    s += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", name, format_objective(Objective::p_targ, v.p_targ),
+                     format_objective(Objective::p_coll, v.p_coll), format_objective(Objective::e_energy, v.energy_j),
+                     format_objective(fourth, v.get(fourth)), on ? saved(v.energy_j, on->energy_j) : "-",
+                     on ? saved(v.get(fourth), on->get(fourth)) : "-", note);
+  };
+  if (report.sigma_on) {
+    const ReferencePoint& r = *report.sigma_on;
+    row("sigma_on", r.values,
+        r.vertex >= 0 ? fmt::format("vertex {}", r.vertex + 1)
+                      : (r.pareto_optimal ? "Pareto optimal, not a vertex" : "dominated"));
+  }
+  for (std::size_t v = 0; v < report.front.vertices.size(); ++v) {
+    const ObjectiveValues& val = report.front.vertices[v].values;
+    if (val.p_targ < min_p_targ) continue;
+    std::string note;
+    if (report.sigma_off && report.sigma_off->vertex == static_cast<int>(v)) note = "**sigma_off**";
+    if (report.sigma_on && report.sigma_on->vertex == static_cast<int>(v)) note += (note.empty() ? "" : ", ") + std::string("**sigma_on**");
+    row(std::to_string(v + 1), val, note);
+  }
+  return s;
+}
+
+std::string run_report_markdown(const RunReportInput& in) {
+  const Scenario& sc = *in.scenario;
+  const TriangularMdp& mdp = *in.mdp;
+  const DesignAnalysis& d = *in.design;
+  const ParetoReport& rep = d.report;
+  std::string s;
+  s += fmt::format("# Trade-off analysis: {}\n\n", sc.name);
+  s += fmt::format("- scenario `{}` (model {}, hash {}), {} waypoints\n", sc.name, robot_model_name(sc.model),
+                   sc.source_hash, sc.waypoint_count());
+  s += fmt::format("- MDP: {} states, {} state-action pairs, {} particles per belief, seed {}, {} on-law timeouts\n",
+                   mdp.state_count(), mdp.choice_count(), mdp.particles(), mdp.provenance().seed,
+                   mdp.provenance().timeouts);
+  std::string objs;
+  for (Objective o : rep.front.objectives) objs += (objs.empty() ? "" : ", ") + std::string(objective_name(o));
+  s += fmt::format("- objectives: {}; {} Pareto vertices (affine dimension {}{})\n", objs, rep.front.vertices.size(),
+                   rep.front.affine_dimension, rep.front.stats.complete ? "" : ", INCOMPLETE: vertex limit reached");
+  if (rep.sigma_on)
+    s += fmt::format("- sigma_on is {}; sigma_off is {}\n",
+                     rep.sigma_on->vertex >= 0 ? fmt::format("vertex {}", rep.sigma_on->vertex + 1)
+                                               : (rep.sigma_on->pareto_optimal ? "Pareto optimal" : "dominated"),
+                     rep.sigma_off->vertex >= 0 ? fmt::format("vertex {}", rep.sigma_off->vertex + 1)
+                                                : (rep.sigma_off->pareto_optimal ? "Pareto optimal" : "dominated"));
+  s += "\n## Pareto front (the paper's Table I)\n\n";
+  s += "Each row is evaluated exactly on the MDP under that row's schedule; \"saved\" is "
+       "100 x (1 - v / v(sigma_on)).\n\n";
+  s += pareto_markdown_table(rep);
+  if (fourth_table_column(rep.front.objectives) == Objective::e_duration) {
+    std::size_t count = 0;
+    for (const ParetoVertex& v : rep.front.vertices) count += v.values.p_targ >= in.hardware_min_p_targ ? 1 : 0;
+    s += fmt::format("\n### Vertices with P_targ >= {} ({} of {} vertices)\n\n", in.hardware_min_p_targ, count,
+                     rep.front.vertices.size());
+    s += pareto_markdown_table(rep, in.hardware_min_p_targ);
+  }
+  s += "\n## Validated schedules\n\n| schedule | how it was chosen | P_targ | P_coll | E_energy [J] | E_energy_loc [J] | "
+       "E_duration [s] |\n|---|---|---:|---:|---:|---:|---:|\n";
+  for (const DesignPoint& p : d.points)
+    s += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", p.name, p.description,
+                     format_objective(Objective::p_targ, p.values.p_targ),
+                     format_objective(Objective::p_coll, p.values.p_coll),
+                     format_objective(Objective::e_energy, p.values.energy_j),
+                     format_objective(Objective::e_energy_loc, p.values.energy_loc_j),
+                     format_objective(Objective::e_duration, p.values.duration_s));
+  if (in.validation && !in.validation->empty()) {
+    const ValidationResult& first = in.validation->front();
+    s += fmt::format("\n## Closed-loop validation ({} runs per schedule, seed {})\n\n", first.runs, first.seed);
+    s += "Predicted: the schedule on the MDP. Simulated: independent runs of the continuous closed loop "
+         "(its own Kalman filter, no resampling, no belief reset). 95% intervals: Wilson for "
+         "probabilities, Student-t for means. \"inside\" says whether the prediction lies in the "
+         "interval.\n\n";
+    s += validation_table(*in.validation);
+    std::size_t outside = 0, timeouts = 0;
+    for (const ValidationResult& r : *in.validation) {
+      outside += r.outside_interval().size();
+      timeouts += r.timeouts;
+    }
+    s += fmt::format("\n{} predicted value(s) outside their 95% interval; {} on-law timeout(s) in the runs.\n",
+                     outside, timeouts);
+  }
+  if (!in.figures.empty()) {
+    s += "\n## Figures\n\n";
+    for (const std::string& f : in.figures) s += fmt::format("- [{}]({})\n", f, f);
+  }
+  s += "\n## Files\n\nSee docs/outputs.md for every file in this directory.\n";
+  return s;
+}
+
+}  // namespace tradeoff

@@ -1,0 +1,139 @@
+#include "validation/validation_files.h"
+
+#include <cmath>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <ostream>
+
+#include "solver/pareto_report.h"
+
+namespace tradeoff {
+namespace {
+
+using ordered_json = nlohmann::ordered_json;
+
+ordered_json keyed(const std::function<double(Objective)>& f) {
+  ordered_json j = ordered_json::object();
+  for (Objective o : all_objectives()) j[objective_name(o)] = f(o);
+  return j;
+}
+
+bool is_probability(Objective o) { return o == Objective::p_targ || o == Objective::p_coll; }
+
+}  // namespace
+
+std::string format_objective(Objective o, double v) {
+  if (std::abs(v) < 5e-13) v = 0.0;  // no "-0.0"
+  return is_probability(o) ? fmt::format("{:.4f}", v) : fmt::format("{:.1f}", v);
+}
+
+void write_validation_json(const std::vector<ValidationResult>& results, const Scenario& sc, std::ostream& out) {
+  ordered_json root;
+  root["format"] = "tradeoff-validation";
+  root["version"] = 1;
+  root["tool_version"] = TRADEOFF_VERSION;
+  root["scenario_name"] = sc.name;
+  root["scenario_hash"] = sc.source_hash;
+  root["confidence"] = 0.95;
+  root["probability_interval"] = "wilson";
+  root["mean_interval"] = "student_t";
+  ordered_json list = ordered_json::array();
+  for (const ValidationResult& r : results) {
+    ordered_json j;
+    j["name"] = r.name;
+    j["schedule_file"] = r.schedule_file;
+    j["runs"] = r.runs;
+    j["seed"] = r.seed;
+    j["predicted"] = keyed([&](Objective o) { return r.predicted.get(o); });
+    j["simulated"] = keyed([&](Objective o) { return r.simulated(o).estimate; });
+    j["ci95_half_width"] = keyed([&](Objective o) { return r.simulated(o).half_width(); });
+    j["ci95_low"] = keyed([&](Objective o) { return r.simulated(o).low; });
+    j["ci95_high"] = keyed([&](Objective o) { return r.simulated(o).high; });
+    ordered_json outside = ordered_json::array();
+    for (Objective o : r.outside_interval()) outside.push_back(objective_name(o));
+    j["predicted_outside_ci95"] = outside;
+    j["counts"] = {{"targ", r.targ_count}, {"coll", r.coll_count}, {"timeouts", r.timeouts}};
+    list.push_back(std::move(j));
+  }
+  root["schedules"] = std::move(list);
+  out << root.dump(2) << "\n";
+}
+
+void write_validation_csv(const std::vector<ValidationResult>& results, std::ostream& out) {
+  out << "schedule,objective,runs,predicted,simulated,ci95_low,ci95_high,ci95_half_width,predicted_inside_ci95\n";
+  for (const ValidationResult& r : results)
+    for (Objective o : all_objectives()) {
+      const Interval& iv = r.simulated(o);
+      out << r.name << ',' << objective_name(o) << ',' << r.runs << ',' << plain_decimal(r.predicted.get(o)) << ','
+          << plain_decimal(iv.estimate) << ',' << plain_decimal(iv.low) << ',' << plain_decimal(iv.high) << ','
+          << plain_decimal(iv.half_width()) << ',' << (iv.contains(r.predicted.get(o)) ? "yes" : "no") << '\n';
+    }
+}
+
+std::string validation_table(const std::vector<ValidationResult>& results) {
+  std::string s =
+      "| schedule | objective | predicted (MDP) | simulated | 95% interval | difference | inside |\n"
+      "|---|---|---:|---:|---|---:|:---:|\n";
+  for (const ValidationResult& r : results)
+    for (Objective o : all_objectives()) {
+      const Interval& iv = r.simulated(o);
+      const double p = r.predicted.get(o);
+      const std::string diff =
+          is_probability(o) ? fmt::format("{:+.2f} pp", 100.0 * (iv.estimate - p))
+                            : (p != 0.0 ? fmt::format("{:+.2f}%", 100.0 * (iv.estimate - p) / std::abs(p))
+                                        : fmt::format("{:+.1f}", iv.estimate - p));
+      s += fmt::format("| {} | {} | {} | {} | [{}, {}] | {} | {} |\n", r.name, objective_name(o),
+                       format_objective(o, p), format_objective(o, iv.estimate), format_objective(o, iv.low),
+                       format_objective(o, iv.high), diff, iv.contains(p) ? "yes" : "**NO**");
+    }
+  return s;
+}
+
+void write_trajectory_data(const ValidationResult& result, std::ostream& out) {
+  out << "# sample closed-loop runs of schedule " << result.name << ": time_s x_m y_m status"
+      << " (0 off, 1 booting, 2 on); one block per run\n";
+  for (std::size_t r = 0; r < result.trajectories.size(); ++r) {
+    if (r > 0) out << "\n\n";
+    out << "# run " << r << "\n";
+    for (const TrajectoryPoint& p : result.trajectories[r])
+      out << fmt::format("{:.4f} {:.5f} {:.5f} {}\n", p.time_s, p.x_m, p.y_m, static_cast<int>(p.status));
+  }
+}
+
+}  // namespace tradeoff
+
+#include <filesystem>
+
+#include "common/atomic_file.h"
+
+namespace tradeoff {
+
+std::vector<std::string> write_validation_outputs(const std::vector<ValidationResult>& results, const Scenario& sc,
+                                                  const std::string& out_dir) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> written;
+  const fs::path out(out_dir);
+  {
+    AtomicFile f((out / "validation.json").string());
+    write_validation_json(results, sc, f.stream());
+    f.commit();
+    written.push_back((out / "validation.json").string());
+  }
+  {
+    AtomicFile f((out / "validation.csv").string());
+    write_validation_csv(results, f.stream());
+    f.commit();
+    written.push_back((out / "validation.csv").string());
+  }
+  fs::create_directories(out / "trajectories");
+  for (const ValidationResult& r : results) {
+    const fs::path p = out / "trajectories" / (r.name + ".dat");
+    AtomicFile f(p.string());
+    write_trajectory_data(r, f.stream());
+    f.commit();
+    written.push_back(p.string());
+  }
+  return written;
+}
+
+}  // namespace tradeoff

@@ -1,0 +1,41 @@
+// The files and tables of the closed-loop validation: OUT/validation.json (per schedule its
+// name, `predicted`, `simulated`, `ci95_half_width`, `ci95_low`, `ci95_high` keyed by the
+// objective names of pareto.csv, `runs`, and the objectives outside their interval),
+// OUT/validation.csv, the Markdown table of report.md, and the sample-trajectory data files the
+// workspace figures plot. Formats in docs/validation.md. Fixed order and precision.
+#pragma once
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "abstraction/scenario.h"
+#include "validation/monte_carlo.h"
+
+namespace tradeoff {
+
+void write_validation_json(const std::vector<ValidationResult>& results, const Scenario& sc, std::ostream& out);
+void write_validation_csv(const std::vector<ValidationResult>& results, std::ostream& out);
+
+// One row per schedule and objective: predicted, simulated, 95% interval, difference, and a
+// mark where the prediction lies outside the interval.
+std::string validation_table(const std::vector<ValidationResult>& results);
+
+// gnuplot data of the recorded runs: "time_s x_m y_m status" (status 0 off, 1 booting, 2 on),
+// one block per run separated by two blank lines (gnuplot's `index`), with a comment header.
+void write_trajectory_data(const ValidationResult& result, std::ostream& out);
+
+// Number formatting shared by the tables: probabilities with 4 decimals, energies and
+// durations with 1 (as in the paper's tables).
+std::string format_objective(Objective o, double v);
+
+}  // namespace tradeoff
+
+namespace tradeoff {
+
+// Writes OUT/validation.json, OUT/validation.csv and OUT/trajectories/<name>.dat (atomically).
+// Returns the paths written.
+std::vector<std::string> write_validation_outputs(const std::vector<ValidationResult>& results, const Scenario& sc,
+                                                  const std::string& out_dir);
+
+}  // namespace tradeoff
