@@ -11,12 +11,13 @@ extern "C" {
 
 namespace tradeoff {
 
-std::vector<HullFacet> convex_hull_facets(const std::vector<double>& coords, int dim) {
-  if (dim < 2 || coords.size() % static_cast<std::size_t>(dim) != 0)
-    throw std::invalid_argument("convex_hull_facets: bad dimension");
+namespace {
+
+// One Qhull run with `options` ("qhull ..."); returns Qhull's exit code, messages in `messages`.
+int run_qhull(const std::vector<double>& coords, int dim, const char* options, std::vector<HullFacet>& out,
+              std::string& messages) {
   std::vector<double> points = coords;  // Qhull may scale its input in place
   const int count = static_cast<int>(points.size() / dim);
-
   // Qhull's messages go to a memory stream so a failure can be reported with them.
   char* message_buffer = nullptr;
   std::size_t message_size = 0;
@@ -24,9 +25,9 @@ std::vector<HullFacet> convex_hull_facets(const std::vector<double>& coords, int
   qhT qh_storage;
   qhT* qh = &qh_storage;
   qh_zero(qh, errfile);
-  char flags[] = "qhull";  // default: merged facets for precision (C-0)
-  const int exitcode = qh_new_qhull(qh, dim, count, points.data(), False, flags, nullptr, errfile);
-  std::vector<HullFacet> out;
+  std::string flags = options;
+  const int exitcode = qh_new_qhull(qh, dim, count, points.data(), False, flags.data(), nullptr, errfile);
+  out.clear();
   if (exitcode == 0) {
     facetT* facet;
     vertexT *vertex, **vertexp;
@@ -45,9 +46,24 @@ std::vector<HullFacet> convex_hull_facets(const std::vector<double>& coords, int
   int curlong = 0, totlong = 0;
   qh_memfreeshort(qh, &curlong, &totlong);
   std::fclose(errfile);
-  std::string messages(message_buffer ? message_buffer : "", message_size);
+  messages.assign(message_buffer ? message_buffer : "", message_size);
   std::free(message_buffer);
-  if (exitcode != 0) throw std::runtime_error("Qhull failed (exit code " + std::to_string(exitcode) + "): " + messages);
+  return exitcode;
+}
+
+}  // namespace
+
+std::vector<HullFacet> convex_hull_facets(const std::vector<double>& coords, int dim) {
+  if (dim < 2 || coords.size() % static_cast<std::size_t>(dim) != 0)
+    throw std::invalid_argument("convex_hull_facets: bad dimension");
+  std::vector<HullFacet> out;
+  std::string messages;
+  // Default: merged facets (C-0). Should Qhull still report a precision problem, joggling the
+  // input (QJ, perturbations of about 1e-11 relative) is the documented fallback.
+  int exitcode = run_qhull(coords, dim, "qhull", out, messages);
+  if (exitcode != 0) exitcode = run_qhull(coords, dim, "qhull QJ", out, messages);
+  if (exitcode != 0)
+    throw std::runtime_error("Qhull failed (exit code " + std::to_string(exitcode) + "): " + messages);
   return out;
 }
 

@@ -1,6 +1,6 @@
-// ConvexHull: the facets of the convex hull of a full-dimensional point set in 2 to 4
-// dimensions, computed by Qhull (reentrant C library, default merging of coplanar facets).
-// A thin wrapper so the rest of the solver never sees Qhull's macros; it does not handle
+// ConvexHull: facets of the convex hull of a full-dimensional point set in 2 to 4 dimensions,
+// by Qhull (reentrant C library, default merging; one retry with joggled input, QJ, on a
+// precision error). A thin wrapper so the solver never sees Qhull's macros; it does not handle
 // lower-dimensional input (the Pareto code guarantees full dimension, see pareto_front.cpp).
 #pragma once
 

@@ -135,9 +135,12 @@ std::string pareto_table(const ParetoReport& report, double min_p_targ) {
   out += fmt::format("; objectives");
   for (Objective o : f.objectives) out += std::string(" ") + objective_name(o);
   out += "\n";
-  if (report.sigma_off && report.sigma_off->vertex < 0)
-    out += fmt::format("sigma_off is {}\n", report.sigma_off->pareto_optimal ? "Pareto optimal but not a vertex"
-                                                                               : "dominated");
+  auto status = [](const ReferencePoint& r) {
+    if (r.vertex >= 0) return fmt::format("Pareto optimal (vertex {})", r.vertex + 1);
+    return std::string(r.pareto_optimal ? "Pareto optimal, not a vertex" : "dominated");
+  };
+  if (report.sigma_on && report.sigma_off)
+    out += fmt::format("sigma_on: {}; sigma_off: {}\n", status(*report.sigma_on), status(*report.sigma_off));
   if (!f.stats.complete) out += "warning: the vertex cap stopped the refinement; the front is incomplete\n";
   return out;
 }
