@@ -13,6 +13,8 @@
 #include "cli/pipeline.h"
 #include "common/atomic_file.h"
 #include "common/input_error.h"
+#include "driver/prism_cli_options.h"
+#include "driver/prism_pareto_files.h"
 #include "exporters/explicit_reader.h"
 #include "solver/objective.h"
 #include "solver/pareto_front.h"
@@ -35,7 +37,11 @@ int run_pareto(const std::vector<std::string>& args) {
   std::string input, out_dir, objectives_text, scenario_path;
   double tolerance = 1e-9, min_p_targ = 0.0;
   AbstractionOptions ab;
+  std::string solver = "embedded";
+  PrismOptions prism;
   opts.add_options()
+      ("solver", po::value(&solver)->default_value("embedded"),
+       "embedded (exact, default) or prism-games (an external PRISM-games; docs/prism-driver.md)")
       ("input", po::value(&input)->required(),
        "OUT (with mdp.json, or explicit model.tra), a scenario YAML, an mdp.json or a .tra file")
       ("output,o", po::value(&out_dir), "output directory (default: the input directory)")
@@ -48,12 +54,16 @@ int run_pareto(const std::vector<std::string>& args) {
       ("min-p-targ", po::value(&min_p_targ)->default_value(0.0),
        "table only: list the vertices with P_targ at least this (the files keep all)");
   add_abstraction_options(opts, ab);
+  add_prism_options(opts, prism);
   po::positional_options_description pos;
   pos.add("input", 1);
   po::variables_map vm;
   if (!parse_options("pareto", "OUT | SCENARIO.yaml -o OUT | MODEL.tra [options]", opts, pos, args, vm))
     return kOk;
   ab.seed_set = vm.count("seed") > 0;
+  if (solver != "embedded" && solver != "prism-games")
+    throw InputError("command line", 0, "--solver", "expected embedded or prism-games, got \"" + solver + "\"");
+  check_prism_options(prism);
   if (!(tolerance > 0.0 && tolerance < 1e-2))
     throw InputError("command line", 0, "--tolerance", "expected a value in (0, 0.01)");
 
@@ -98,6 +108,21 @@ int run_pareto(const std::vector<std::string>& args) {
     objectives = scenario_objectives(*scenario);
   else
     objectives = {Objective::p_targ, Objective::p_coll, Objective::e_energy};
+
+  if (solver == "prism-games") {
+    PrismParetoResult games = prism_games_pareto(mdp, objectives, prism, out_dir, 0.0);
+    sort_vertices(games);
+    std::cout << prism_pareto_table(games);
+    AtomicFile csv((fs::path(out_dir) / "pareto.csv").string());
+    write_prism_pareto_csv(games, csv.stream());
+    AtomicFile json((fs::path(out_dir) / "pareto.json").string());
+    write_prism_pareto_json(games, json.stream());
+    csv.commit();
+    json.commit();
+    std::cout << "wrote " << (fs::path(out_dir) / "pareto.csv").string() << " and pareto.json (log: "
+              << games.log_path << ")\n";
+    return kOk;
+  }
 
   ParetoOptions options;
   options.tolerance = tolerance;

@@ -14,7 +14,10 @@
 #include "abstraction/scenario_loader.h"
 #include "cli/command.h"
 #include "cli/options.h"
+#include "common/atomic_file.h"
 #include "common/input_error.h"
+#include "driver/prism_cli_options.h"
+#include "driver/prism_solver.h"
 #include "solver/mixture.h"
 #include "solver/objective.h"
 #include "solver/pareto_front.h"
@@ -97,8 +100,13 @@ int run_schedule(const std::vector<std::string>& args) {
   std::string out_dir, output, minimize, maximize, subject_to, objectives_text, scenario_path, mix, sigma;
   int vertex = 0;
   unsigned threads = 0;
+  std::string solver = "embedded";
+  PrismOptions prism;
   opts.add_options()
       ("out", po::value(&out_dir)->required(), "output directory OUT holding mdp.json")
+      ("solver", po::value(&solver)->default_value("embedded"),
+       "for --minimize/--maximize/--subject-to: embedded (default) or prism (PRISM's LP and its "
+       "exported strategy; docs/prism-driver.md)")
       ("vertex", po::value(&vertex), "Pareto vertex K (numbered as in `tradeoff pareto`'s table)")
       ("mix", po::value(&mix), "convex combination of vertices, e.g. 1:0.25,3:0.75")
       ("minimize", po::value(&minimize), "objective to minimize (e.g. E_energy)")
@@ -110,6 +118,7 @@ int run_schedule(const std::vector<std::string>& args) {
       ("scenario", po::value(&scenario_path), "scenario YAML whose `objectives` set the front's")
       ("output,o", po::value(&output), "schedule file (default OUT/schedule.csv)")
       ("threads,j", po::value(&threads)->default_value(0), "worker threads (0 = every core)");
+  add_prism_options(opts, prism);
   po::positional_options_description pos;
   pos.add("out", 1);
   po::variables_map vm;
@@ -124,6 +133,13 @@ int run_schedule(const std::vector<std::string>& args) {
     throw InputError("command line", 0, "schedule",
                      "give exactly one of --vertex, --mix, --minimize, --maximize, --subject-to, --sigma");
   if (output.empty()) output = (fs::path(out_dir) / "schedule.csv").string();
+  if (solver != "embedded" && solver != "prism")
+    throw InputError("command line", 0, "--solver", "expected embedded or prism, got \"" + solver + "\"");
+  if (solver == "prism" && (vm.count("vertex") || vm.count("mix") || vm.count("sigma")))
+    throw InputError("command line", 0, "--solver",
+                     "--solver prism answers --minimize, --maximize or --subject-to queries only");
+  check_prism_options(prism);
+  std::string solver_comment;  // "# solver: ..." first line of schedule.csv when not embedded
 
   const fs::path json = fs::path(out_dir) / "mdp.json";
   std::error_code ec;
@@ -178,6 +194,21 @@ int run_schedule(const std::vector<std::string>& args) {
       q.maximize = true;
     }
     if (!subject_to.empty()) q.constraints = parse_constraints(subject_to, "command line", "--subject-to");
+    if (solver == "prism") {
+      const PrismQueryResult pr = prism_lp_schedule(mdp, q, prism, out_dir);
+      std::cout << fmt::format("{} (-lp): {}\n", pr.solver, pr.property);
+      if (pr.status == QueryStatus::infeasible) {
+        std::cout << "PRISM: the constraints cannot be met; no schedule written (log: " << pr.log_path << ")\n";
+        return kCheckFailed;
+      }
+      if (q.optimize)
+        std::cout << fmt::format("PRISM's value {}, its strategy evaluates on our MDP to {}\n",
+                                 plain_decimal(pr.prism_value), plain_decimal(pr.evaluated.get(*q.optimize)));
+      policy = pr.policy;
+      what = "PRISM's LP strategy for " + pr.property;
+      solver_comment = fmt::format("# solver: {}, -lp; property: {}; PRISM's value: {}\n", pr.solver,
+                                   pr.property, plain_decimal(pr.prism_value));
+    } else {
     const QueryResult r = solve_query(mdp, q);
     what = q.optimize ? fmt::format("{} {}", q.maximize ? "maximum" : "minimum", objective_name(*q.optimize))
                       : std::string("achievability");
@@ -196,13 +227,20 @@ int run_schedule(const std::vector<std::string>& args) {
     if (q.optimize)
       std::cout << fmt::format("LP optimum {}, schedule evaluates to {}\n", plain_decimal(r.lp_value),
                                plain_decimal(r.values.get(*q.optimize)));
+    }  // embedded solver
   }
 
   const Schedule schedule = schedule_from_policy(mdp, policy);
   const ObjectiveValues values = evaluate_schedule(mdp, schedule);
   std::cout << "schedule: " << what << "\n" << values_text(values) << "\n";
   std::cout << schedule_trajectory_view(mdp, schedule);
-  write_schedule_csv(schedule, output);
+  if (solver_comment.empty()) {
+    write_schedule_csv(schedule, output);
+  } else {
+    std::ostringstream csv;
+    write_schedule_csv(schedule, csv);
+    write_file_atomically(output, solver_comment + csv.str());
+  }
   std::cout << "wrote " << output << "\n";
   return kOk;
 }

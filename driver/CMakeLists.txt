@@ -3,4 +3,4 @@ file(GLOB TRADEOFF_DRIVER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 tradeoff_library(tradeoff_driver
   SOURCES ${TRADEOFF_DRIVER_SOURCES}
   DEPS tradeoff_solver tradeoff_exporters tradeoff_abstraction tradeoff_common fmt::fmt
-       Boost::program_options)
+       Boost::program_options nlohmann_json::nlohmann_json)
