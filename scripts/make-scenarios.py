@@ -1,0 +1,277 @@
+#!/usr/bin/env python3
+"""Writes the six case-study scenarios of scenarios/ from a compact geometric description.
+
+Each route is a polyline from the start position to the centre of the target; its corners are
+rounded with circular fillets and the waypoints are spaced evenly by arc length along the rounded
+curve (the last one is the route's end, inside the target). The script also reports, for every
+route, the smallest distance of the rounded curve to the obstacles and the workspace bounds, so
+the clearance each route keeps is visible when the geometry changes.
+
+Usage: scripts/make-scenarios.py [--check] [OUT_DIR]   (default OUT_DIR: the scenarios/ folder)
+  --check   print the clearance report only, write nothing
+Pure Python 3, no third-party modules. See docs/scenarios.md for the geometry and calibration.
+"""
+
+import math
+import os
+import sys
+import textwrap
+
+# ---------------------------------------------------------------------------------------------
+# Geometry helpers
+
+
+def rect(x0, y0, x1, y1):
+    return [(x0, y0), (x1, y0), (x1, y1), (x0, y1)]
+
+
+def seg_dist(p, a, b):
+    dx, dy = b[0] - a[0], b[1] - a[1]
+    l2 = dx * dx + dy * dy
+    t = 0.0 if l2 == 0 else max(0.0, min(1.0, ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / l2))
+    return math.hypot(a[0] + t * dx - p[0], a[1] + t * dy - p[1])
+
+
+def inside(poly, p):
+    c = False
+    n = len(poly)
+    for i in range(n):
+        a, b = poly[i], poly[i - 1]
+        if (a[1] > p[1]) != (b[1] > p[1]):
+            x = a[0] + (p[1] - a[1]) * (b[0] - a[0]) / (b[1] - a[1])
+            if p[0] < x:
+                c = not c
+    return c
+
+
+def signed_dist(poly, p):
+    d = min(seg_dist(p, poly[i - 1], poly[i]) for i in range(len(poly)))
+    return -d if inside(poly, p) else d
+
+
+def clearance(ws, p, radius=0.0):
+    """Signed clearance of a disc of `radius` at p (negative: collision), and what limits it."""
+    x0, x1, y0, y1 = ws["bounds"]
+    best, what = min((p[0] - x0, "bounds"), (x1 - p[0], "bounds"), (p[1] - y0, "bounds"),
+                     (y1 - p[1], "bounds"))
+    for name, poly in ws["obstacles"]:
+        d = signed_dist(poly, p)
+        if d < best:
+            best, what = d, name
+    return best - radius, what
+
+
+# ---------------------------------------------------------------------------------------------
+# The case studies (DESIGN.md "Case studies to ship as scenarios"; the paper gives no geometry).
+
+def legs_to_waypoints(start, points, n):
+    """n waypoints along the polyline start -> points[0] -> ...: every point is a waypoint and
+    each leg gets a share of the rest in proportion to its length (largest remainders), at least
+    one, so the spacing is as even as the legs allow."""
+    pts = [start] + [tuple(p) for p in points]
+    lengths = [math.hypot(pts[k + 1][0] - pts[k][0], pts[k + 1][1] - pts[k][1]) for k in range(len(points))]
+    total = sum(lengths)
+    share = [max(1.0, n * l / total) for l in lengths]
+    counts = [int(x) for x in share]
+    for k in sorted(range(len(counts)), key=lambda k: counts[k] - share[k])[: n - sum(counts)]:
+        counts[k] += 1
+    assert sum(counts) == n, "too many legs for the waypoint count"
+    out = []
+    for k, m in enumerate(counts):
+        a, b = pts[k], pts[k + 1]
+        for q in range(1, m + 1):
+            out.append((a[0] + (b[0] - a[0]) * q / m, a[1] + (b[1] - a[1]) * q / m))
+    return out, total
+
+
+def corner_cut(corner, u, v, offset, clear):
+    """The two ends of the chord that takes a route round an obstacle's convex 90-degree corner on
+    the inside of its turn. The route runs at `offset` from both faces, heading u before the turn
+    and v after it (unit axis vectors); the chord passes `clear` from the corner, so the robot
+    comes close to the corner between two waypoints that both keep `offset` from the faces."""
+    x = (corner[0] - offset * v[0] + offset * u[0], corner[1] - offset * v[1] + offset * u[1])
+    p = 2 * offset - clear * math.sqrt(2)
+    return (x[0] - p * u[0], x[1] - p * u[1]), (x[0] + p * v[0], x[1] + p * v[1])
+
+
+def gate_blocks(centre, clear, nw_extent, se_extent):
+    """Two axis-aligned blocks whose facing corners sit `clear` either side of a route heading
+    north-east (along y = x + const) at `centre`: the block north-west of the route has its
+    south-east corner there, the other its north-west corner. Extents: (x_far, y_far)."""
+    h = clear / math.sqrt(2)
+    nw_corner = (centre[0] - h, centre[1] + h)
+    se_corner = (centre[0] + h, centre[1] - h)
+    nw = rect(nw_extent[0], nw_corner[1], nw_corner[0], nw_extent[1])
+    se = rect(se_corner[0], se_extent[1], se_extent[0], se_corner[1])
+    return nw, se
+
+
+# One obstacle field for the three unicycle routes, workspace [0,10]^2. The narrow route is the
+# straight diagonal from the start to the target through two gates; the gates' blocks are placed
+# from its waypoints so that each gate's pinch falls half-way between two waypoints (the robot
+# dithers around a waypoint while it waits for the trigger, so waypoints keep >= 0.2 m).
+U_START = (1.0, 1.0)
+U_TARGET = (8.7, 8.7)
+U_TARGET_HALF_M = 0.12
+U_OFFSET_M = 0.25        # the winding route runs this far from the faces it follows
+U_GATE_CLEAR_M = 0.054   # narrow: the gates' corners are this far from the diagonal
+U_CUT_CLEAR_M = 0.074    # winding: the corner-cutting chords pass this far from the corners
+U_NARROW_N = 27
+U_NARROW_END = (8.675, 8.675)  # narrow ends in the target's south-west quarter (see docs)
+U_GATES_AFTER = (9, 18)  # narrow: the gates lie between waypoints k and k+1
+
+
+def unicycle_field():
+    diag, _ = legs_to_waypoints(U_START, [U_NARROW_END], U_NARROW_N)
+    g = []
+    for k in U_GATES_AFTER:
+        a, b = diag[k - 1], diag[k]
+        g.append(((a[0] + b[0]) / 2, (a[1] + b[1]) / 2))
+    nw1, se1 = gate_blocks(g[0], U_GATE_CLEAR_M, (1.8, 5.2), (5.6, 2.0))
+    nw2, se2 = gate_blocks(g[1], U_GATE_CLEAR_M, (4.4, 7.6), (8.0, 4.6))
+    return {
+        "bounds": (0.0, 10.0, 0.0, 10.0),
+        "obstacles": [("block-nw1", nw1), ("block-se1", se1), ("block-nw2", nw2), ("block-se2", se2)],
+    }
+
+
+def unicycle_routes(ws):
+    obs = dict(ws["obstacles"])
+    o, c = U_OFFSET_M, U_CUT_CLEAR_M
+    se1 = obs["block-se1"]
+    nw2 = obs["block-nw2"]
+    se1_x1, se1_y0, se1_y1 = se1[1][0], se1[0][1], se1[2][1]
+    nw2_x0, nw2_y1 = nw2[0][0], nw2[2][1]
+    E, N, W = (1, 0), (0, 1), (-1, 0)
+    # Winding: east under block-se1, round its south-east corner, north along its east face,
+    # round its north-east corner, west over it, north along block-nw2's west face, round its
+    # north-west corner, east over it, then to the target.
+    a1, b1 = corner_cut((se1_x1, se1_y0), E, N, o, c)
+    a2, b2 = corner_cut((se1_x1, se1_y1), N, W, o, c)
+    a3, b3 = corner_cut((nw2_x0, nw2_y1), N, E, o, c)
+    x_up = nw2_x0 - o
+    return {
+        "unicycle-open": dict(
+            n=26, legs=[(1.3, 7.2), (2.8, 8.7), U_TARGET],
+            about="through open space: up the west side, then east along the top to the target"),
+        "unicycle-narrow": dict(
+            n=U_NARROW_N, legs=[U_NARROW_END],
+            about="between narrow obstacles: the diagonal through the two gates formed by the "
+                  "corners of block-nw1/block-se1 and block-nw2/block-se2"),
+        "unicycle-winding": dict(
+            n=39, legs=[(3.0, se1_y0 - o), a1, b1, a2, b2, (x_up, b2[1]), a3, b3, (8.0, b3[1]),
+                        U_TARGET],
+            about="winding around obstacles: under, round and over block-se1, then up beside and "
+                  "over block-nw2, cutting their corners"),
+    }
+
+
+def unicycle_yaml(name, spec, ws, wps, length):
+    cx, cy = U_TARGET
+    h = U_TARGET_HALF_M
+    heading = math.atan2(wps[0][1] - U_START[1], wps[0][0] - U_START[0])
+    about = "\n".join(textwrap.wrap(f"{name}: second-order unicycle (paper Sec. VI-A), route "
+                                     f"{spec['about']}.", 96, initial_indent="# ", subsequent_indent="# ",
+                                     break_on_hyphens=False))
+    return f"""{about}
+# {len(wps)} waypoints, {length / len(wps):.3f} m apart on average along a {length:.2f} m route.
+# Generated by scripts/make-scenarios.py; docs/scenarios.md gives the geometry and calibration.
+name: {name}
+model: unicycle
+dt_s: 0.03125                 # 32 steps/s; both sensors at 16 Hz measure every 2 steps
+process_noise:
+  sigma_w: 0.01
+sensors:
+  odometry: {{sigma: 0.2, rate_hz: 16}}
+  localization: {{sigma: 0.03, rate_hz: 16}}
+controller:
+  gains: {{k1: 1.0, k2: 2.236, k3: 1.0, k4: 2.236}}
+{UNICYCLE_CONTROLLER}
+workspace:
+  bounds: {{x_min_m: 0, x_max_m: 10, y_min_m: 0, y_max_m: 10}}
+  obstacles:
+{obstacles_yaml(ws['obstacles'])}
+  target: {poly_yaml(rect(cx - h, cy - h, cx + h, cy + h))}
+trajectory:
+  initial_state: [{fmt(U_START[0])}, {fmt(U_START[1])}, 0.0, {heading:.4f}]   # x1_m, x2_m, v_mps, theta_rad (facing waypoint 1)
+  waypoints:
+{waypoints_yaml(wps)}
+localization_module: {{boot_time_s: 5.0, boot_energy_j: 40.0, on_power_w: 8.0}}
+power: {{base_w: 42.0}}
+abstraction: {{particles: 10000, seed: 1}}
+objectives: [P_targ, P_coll, E_energy]
+"""
+
+
+UNICYCLE_CONTROLLER = """  v_min_mps: 0.05
+  eps_mean_m: 0.003           # trigger: the estimate within 3 mm of the waypoint ...
+  eps_var: 1.0e-5             # ... and P within 1e-5 of Q_i
+  timeout_s: 150
+  reach_radius_m: 0.06        # Delta t_i: the noise-free loop enters 6 cm of the waypoint"""
+
+
+# ---------------------------------------------------------------------------------------------
+# YAML text
+
+
+def fmt(v):
+    s = f"{v:.3f}".rstrip("0")
+    return s + "0" if s.endswith(".") else s
+
+
+def poly_yaml(poly):
+    return "[" + ", ".join(f"[{fmt(x)}, {fmt(y)}]" for x, y in poly) + "]"
+
+
+def obstacles_yaml(obstacles):
+    return "\n".join(f"    - name: {name}\n      polygon: {poly_yaml(poly)}" for name, poly in obstacles)
+
+
+def waypoints_yaml(wps, per_line=5):
+    """One flow-style YAML list, `per_line` waypoints to a line."""
+    items = [f"[{fmt(x)}, {fmt(y)}]" for x, y in wps]
+    lines = [", ".join(items[k:k + per_line]) for k in range(0, len(items), per_line)]
+    return "    [" + ",\n     ".join(lines) + "]"
+
+
+# ---------------------------------------------------------------------------------------------
+
+
+def report(name, ws, start, wps, radius=0.0):
+    """Clearance of the waypoints and of the chords between them (the noise-free path of a law
+    that starts at rest at one waypoint is the straight chord to the next)."""
+    worst_wp = min((clearance(ws, p, radius)[0], k + 1) for k, p in enumerate(wps))
+    worst = (1e9, "", 0)
+    pts = [start] + list(wps)
+    for k in range(len(wps)):
+        a, b = pts[k], pts[k + 1]
+        m = max(2, int(math.hypot(b[0] - a[0], b[1] - a[1]) / 0.002))
+        for q in range(m + 1):
+            p = (a[0] + (b[0] - a[0]) * q / m, a[1] + (b[1] - a[1]) * q / m)
+            c, what = clearance(ws, p, radius)
+            if c < worst[0]:
+                worst = (c, what, k + 1)
+    print(f"{name}: {len(wps)} waypoints; min waypoint clearance {worst_wp[0]:.3f} m (waypoint "
+          f"{worst_wp[1]}); min chord clearance {worst[0]:.3f} m ({worst[1]}, law {worst[2]})")
+
+
+def main(argv):
+    check = "--check" in argv
+    args = [a for a in argv if not a.startswith("--")]
+    out_dir = args[0] if args else os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "scenarios")
+    files = {}
+    ws = unicycle_field()
+    for name, spec in unicycle_routes(ws).items():
+        wps, length = legs_to_waypoints(U_START, spec["legs"], spec["n"])
+        report(name, ws, U_START, wps)
+        files[name] = unicycle_yaml(name, spec, ws, wps, length)
+    if check:
+        return 0
+    for name, text in files.items():
+        with open(os.path.join(out_dir, name + ".yaml"), "w") as f:
+            f.write(text)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
