@@ -57,14 +57,15 @@ int run_export(const std::vector<std::string>& args) {
   const exporters::ExportFormats selected = exporters::ExportFormats::parse(formats);
 
   TriangularMdp mdp;
-  std::vector<std::string> objective_names = split_list(objectives);
+  const std::vector<std::string> objective_names = split_list(objectives);
+  bool duration = exporters::has_duration_objective(objective_names);
   std::error_code ec;
   if (ends_with(input, ".yaml") || ends_with(input, ".yml")) {
     const Scenario sc = load_scenario(input);
     prepare_output_directory(out_dir, sc, ab.force);
     BuildStats stats;
     mdp = abstract_scenario(sc, ab, &stats);
-    if (!vm.count("objectives")) objective_names = sc.objectives;
+    if (!vm.count("objectives")) duration = exporters::scenario_has_duration_objective(sc);
   } else if (ends_with(input, ".tra")) {
     mdp = exporters::read_explicit_model(input);
     ensure_output_directory(out_dir);
@@ -81,7 +82,7 @@ int run_export(const std::vector<std::string>& args) {
   }
 
   exporters::ExportOptions options;
-  options.properties.duration_objective = exporters::has_duration_objective(objective_names);
+  options.properties.duration_objective = duration;
   options.dot.force = ab.force;
   const exporters::ExportResult r = exporters::export_all(mdp, out_dir, selected, options);
   for (const std::string& f : r.files) std::cout << "wrote " << f << "\n";

@@ -50,7 +50,7 @@ TriangularMdp abstract_scenario(const Scenario& sc, const AbstractionOptions& ab
 
 void write_all_exports(const TriangularMdp& mdp, const Scenario& sc, const std::string& out_dir) {
   exporters::ExportOptions options;
-  options.properties.duration_objective = exporters::has_duration_objective(sc.objectives);
+  options.properties.duration_objective = exporters::scenario_has_duration_objective(sc);
   const auto result = exporters::export_all(mdp, out_dir, exporters::ExportFormats::all(), options);
   for (const std::string& note : result.notes) std::cerr << "note: " << note << "\n";
 }

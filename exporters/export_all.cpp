@@ -53,6 +53,11 @@ bool has_duration_objective(const std::vector<std::string>& objectives) {
   return false;
 }
 
+bool scenario_has_duration_objective(const Scenario& scenario) {
+  if (scenario.objectives.empty()) return scenario.model == RobotModel::linear2d;
+  return has_duration_objective(scenario.objectives);
+}
+
 ExportResult export_all(const TriangularMdp& mdp, const std::string& out_dir,
                         const ExportFormats& formats, const ExportOptions& options) {
   namespace fs = std::filesystem;

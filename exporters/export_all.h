@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "abstraction/scenario.h"
 #include "abstraction/triangular_mdp.h"
 #include "exporters/dot_writer.h"
 #include "exporters/prism_props_writer.h"
@@ -39,6 +40,9 @@ struct ExportResult {
 // True if the objective names (as in scenarios: E_energy, P_targ, P_coll, E_duration) include
 // the duration; "duration" alone is accepted too.
 bool has_duration_objective(const std::vector<std::string>& objectives);
+// The scenario's objectives include the duration: listed, or by default for linear2d (the
+// hardware case; the solver's default objective list does the same).
+bool scenario_has_duration_objective(const Scenario& scenario);
 
 // Creates `out_dir` if needed; every file is written atomically.
 ExportResult export_all(const TriangularMdp& mdp, const std::string& out_dir,

@@ -64,6 +64,14 @@ TEST(ExportAll, SkipsTheDrawingOfALargeModelWithANoteButRefusesWhenAskedForIt) {
 TEST(ExportAll, DurationObjectiveFromObjectiveNames) {
   EXPECT_TRUE(has_duration_objective({"E_energy", "P_targ", "P_coll", "E_duration"}));
   EXPECT_FALSE(has_duration_objective({"E_energy", "P_targ", "P_coll"}));
+  Scenario sc;
+  sc.model = RobotModel::linear2d;
+  EXPECT_TRUE(scenario_has_duration_objective(sc));  // the default objectives of linear2d
+  sc.objectives = {"E_energy", "P_targ"};
+  EXPECT_FALSE(scenario_has_duration_objective(sc));
+  sc.model = RobotModel::unicycle;
+  sc.objectives.clear();
+  EXPECT_FALSE(scenario_has_duration_objective(sc));
 }
 
 }  // namespace

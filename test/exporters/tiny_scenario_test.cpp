@@ -11,6 +11,7 @@
 #include "exporters/export_all.h"
 #include "golden_files.h"
 #include "prism_text_parser.h"
+#include "solver/pareto_front.h"
 #include "reference_values.h"
 
 namespace tradeoff::exporters {
@@ -68,6 +69,22 @@ TEST(TinyScenario, ExplicitFilesGiveTheSameOptimaAsTheMdpInMemory) {
     for (auto opt : {Optimum::min, Optimum::max})
       EXPECT_EQ(test::optimal_value(mdp, mdp.state_count(), opt, reward),
                 test::optimal_value(back, back.state_count(), opt, reward));
+}
+
+TEST(TinyScenario, ExplicitFilesGiveTheSameParetoFrontAsTheMdpInMemory) {
+  const TriangularMdp& mdp = tiny_mdp();
+  const std::string dir = test::temp_dir("tiny-front");
+  export_all(mdp, dir, ExportFormats::parse("explicit"));
+  const TriangularMdp back = read_explicit_model(dir);
+  const std::vector<Objective> objectives = {Objective::e_energy, Objective::p_targ, Objective::p_coll};
+  const ParetoFront a = compute_pareto_front(mdp, objectives);
+  const ParetoFront b = compute_pareto_front(back, objectives);
+  ASSERT_EQ(a.vertices.size(), b.vertices.size());
+  for (std::size_t k = 0; k < a.vertices.size(); ++k) {
+    for (Objective o : all_objectives())
+      EXPECT_NEAR(a.vertices[k].values.get(o), b.vertices[k].values.get(o), 1e-9) << "vertex " << k;
+    EXPECT_EQ(a.vertices[k].choice, b.vertices[k].choice) << "vertex " << k;
+  }
 }
 
 }  // namespace
