@@ -3,7 +3,7 @@
 # Safe with `make -j`: every output directory has exactly one rule writing it.
 
 BUILD ?= build
-TRADEOFF := $(BUILD)/cli/tradeoff
+TRADEOFF := $(BUILD)/tradeoff
 OUT ?= out
 # Extra options for every `tradeoff run` of `make paper`, e.g. RUN_OPTIONS="--runs 2000".
 RUN_OPTIONS ?=

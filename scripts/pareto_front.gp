@@ -20,13 +20,20 @@ set zlabel name(3) rotate parallel noenhanced
 set ticslevel 0
 set view 60, 35
 set key top left
+set grid x y z
+# Drop lines from the floor (the least value of the third objective) to every vertex.
+stats front using c(3) nooutput
+zlo = STATS_min
+set zrange [zlo:*]
 if (n >= 4) {
   set cblabel name(4) noenhanced
-  splot front using c(1):c(2):c(3):c(4) with points pt 7 ps 1.0 lc palette title 'vertices', \
+  splot front using c(1):c(2):(zlo):(0):(0):(column(c(3)) - zlo) with vectors nohead lc rgb '#aaaaaa' notitle, \
+        front using c(1):c(2):c(3):c(4) with points pt 7 ps 1.0 lc palette title 'vertices', \
         refs every ::0::0 using c(1):c(2):c(3) with points pt 6 ps 2.2 lw 2 lc rgb '#d62728' title 'sigma_on' noenhanced, \
         refs every ::1::1 using c(1):c(2):c(3) with points pt 4 ps 2.2 lw 2 lc rgb '#1f77b4' title 'sigma_off' noenhanced
 } else {
-  splot front using c(1):c(2):c(3) with points pt 7 ps 1.0 lc rgb '#333333' title 'vertices', \
+  splot front using c(1):c(2):(zlo):(0):(0):(column(c(3)) - zlo) with vectors nohead lc rgb '#aaaaaa' notitle, \
+        front using c(1):c(2):c(3) with points pt 7 ps 1.0 lc rgb '#333333' title 'vertices', \
         refs every ::0::0 using c(1):c(2):c(3) with points pt 6 ps 2.2 lw 2 lc rgb '#d62728' title 'sigma_on' noenhanced, \
         refs every ::1::1 using c(1):c(2):c(3) with points pt 4 ps 2.2 lw 2 lc rgb '#1f77b4' title 'sigma_off' noenhanced
 }

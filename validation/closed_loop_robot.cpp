@@ -3,7 +3,7 @@
 #include <optional>
 #include <string>
 
-#include "abstraction/belief_particles.h"
+#include "abstraction/kalman_filter.h"
 #include "abstraction/geometry.h"
 #include "abstraction/law_simulator.h"
 #include "abstraction/random_stream.h"
@@ -12,14 +12,14 @@
 namespace tradeoff {
 namespace {
 
-// Records slot 0's true position every `decimation` steps of the whole run.
-class TraceRecorder final : public StepObserver {
+// Records the true position every `decimation` steps of the whole run.
+class TraceRecorder {
  public:
   TraceRecorder(std::vector<TrajectoryPoint>& out, int decimation, double dt_s)
       : out_(out), decimation_(decimation < 1 ? 1 : decimation), dt_s_(dt_s) {}
-  void on_step(const BeliefParticles& b, bool localization_on, bool booting) override {
+  void on_step(double x_m, double y_m, bool localization_on, bool booting) {
     ++step_;
-    last_ = {static_cast<double>(step_) * dt_s_, b.x[0][0], b.x[1][0],
+    last_ = {static_cast<double>(step_) * dt_s_, x_m, y_m,
              localization_on ? LocalizationStatus::on
                              : (booting ? LocalizationStatus::booting : LocalizationStatus::off)};
     last_written_ = step_ % static_cast<std::uint64_t>(decimation_) == 0;
@@ -36,6 +36,91 @@ class TraceRecorder final : public StepObserver {
   std::uint64_t step_ = 0;
   TrajectoryPoint last_{};
   bool last_written_ = true;
+};
+
+// One robot's continuous state: true state, its own estimate and covariance, sensor clock.
+struct RobotState {
+  double x[kMaxStateDim] = {0, 0, 0, 0};
+  double xh[kMaxStateDim] = {0, 0, 0, 0};
+  Cov P;
+  int steps_since_measurement = 0;
+};
+
+// One law of the closed loop for a single robot: the same step as the abstraction's
+// LawSimulator (true dynamics with process noise, the estimate's prediction, the covariance
+// predict/update, measurements at the active sensor's rate, the trigger of eq. (termrule) once
+// localization is on, the timeout), except that the extended filter is linearized at this
+// robot's own estimate. Written out here, scalar, so that a run can be recorded step by step
+// and one robot does not pay for the particle kernel's vector lanes. Returns false on collision.
+class RobotLoop {
+ public:
+  RobotLoop(const Scenario& sc, const SimulationSetup& setup)
+      : dyn_(setup.dynamics),
+        coll_(setup.collision),
+        sensors_(setup.sensors),
+        qd_(setup.dynamics.process_covariance()),
+        noise_(setup.dynamics.process_noise_scale()),
+        eps2_(sc.controller.eps_mean_m * sc.controller.eps_mean_m),
+        eps_var_(sc.controller.eps_var),
+        timeout_steps_(setup.simulator.timeout_steps()) {}
+
+  bool run(RobotState& s, const LawPhase& ph, const RandomStream& proc, const RandomStream& meas,
+           std::uint64_t& step_counter, RobotOutcome& out, TraceRecorder* rec) const {
+    const int n = dyn_.dim();
+    const bool triggered = ph.on_after_steps >= 0;
+    double u[kMaxStateDim], xi[kMaxStateDim];
+    for (int t = 0;; ++t) {
+      if (!triggered && t >= ph.fixed_steps) return true;
+      if (triggered && t >= timeout_steps_) {
+        ++out.timeouts;
+        return true;
+      }
+      const bool loc_on = triggered && t >= ph.on_after_steps;
+      // The localization's first measurement comes one full period after it switches on.
+      if (triggered && t == ph.on_after_steps && t > 0) s.steps_since_measurement = 0;
+      const std::uint32_t step = static_cast<std::uint32_t>(step_counter++);
+
+      covariance_predict(s.P, dyn_.transition_jacobian(s.xh), qd_);
+      dyn_.control(s.xh, ph.wx, ph.wy, u);
+      proc.normal4(0, step, xi);
+      dyn_.step(s.x, u, xi, noise_);
+      dyn_.predict(s.xh, u);
+      ++out.steps_total;
+      if (loc_on)
+        ++out.steps_on;
+      else if (ph.booting)
+        ++out.steps_boot;
+      const bool collided = coll_.collides(s.x[0], s.x[1]);
+      if (rec) rec->on_step(s.x[0], s.x[1], loc_on, ph.booting);
+      if (collided) return false;
+
+      const int period = loc_on ? sensors_.localization_steps : sensors_.odometry_steps;
+      if (++s.steps_since_measurement < period) continue;
+      s.steps_since_measurement = 0;
+      const double sigma = loc_on ? sensors_.sigma_localization : sensors_.sigma_odometry;
+      const Cov K = covariance_update(s.P, sigma);
+      meas.normal4(0, step, xi);
+      double innov[kMaxStateDim];
+      for (int d = 0; d < n; ++d) innov[d] = s.x[d] + sigma * xi[d] - s.xh[d];
+      for (int r = 0; r < n; ++r) {
+        double corr = 0.0;
+        for (int c = 0; c < n; ++c) corr += K(r, c) * innov[c];
+        s.xh[r] += corr;
+      }
+      if (loc_on && ph.q_target && (s.P - *ph.q_target).cwiseAbs().maxCoeff() < eps_var_) {
+        const double ex = s.xh[0] - ph.wx, ey = s.xh[1] - ph.wy;
+        if (ex * ex + ey * ey < eps2_) return true;
+      }
+    }
+  }
+
+ private:
+  const RobotDynamics& dyn_;
+  const CollisionMap& coll_;
+  SensorTiming sensors_;
+  Cov qd_;
+  double noise_, eps2_, eps_var_;
+  int timeout_steps_;
 };
 
 }  // namespace
@@ -91,25 +176,20 @@ RobotOutcome simulate_robot(const Scenario& sc, const SimulationSetup& setup, co
 
   // s_0^0: x = x_hat = x~_0, P = 0, localization on (its boot is not charged).
   const int dim = setup.dynamics.dim();
-  BeliefParticles b;
-  b.resize(dim, 1);
-  for (int d = 0; d < dim; ++d) b.x[d][0] = b.xh[d][0] = setup.chain.initial[d];
-  b.P = Cov::Zero(dim, dim);
-  b.nominal = setup.chain.initial;
-  b.steps_since_measurement = 0;
+  RobotState st;
+  for (int d = 0; d < dim; ++d) st.x[d] = st.xh[d] = setup.chain.initial[d];
+  st.P = Cov::Zero(dim, dim);
 
   std::optional<TraceRecorder> recorder;
   if (trace) {
     trace->clear();
-    trace->push_back({0.0, b.x[0][0], b.x[1][0], LocalizationStatus::on});
+    trace->push_back({0.0, st.x[0], st.x[1], LocalizationStatus::on});
     recorder.emplace(*trace, decimation, sc.dt_s);
   }
 
+  const RobotLoop loop(sc, setup);
   RobotOutcome out;
-  ParticleLedger ledger;
-  std::vector<std::uint32_t> active;
   std::uint64_t step_counter = 0;  // one clock for the whole run keys the noise streams
-  std::uint64_t timeouts = 0;
   auto phase = [&](int law) {
     LawPhase ph;
     ph.law = law;
@@ -118,20 +198,10 @@ RobotOutcome simulate_robot(const Scenario& sc, const SimulationSetup& setup, co
     ph.wy = w.y_m;
     ph.fixed_steps = setup.chain.law(law).delta_steps;
     ph.q_target = &setup.chain.law(law).q;
-    ph.observer = recorder ? &*recorder : nullptr;
     return ph;
   };
-  // Runs one law on the robot; false if it collided.
   auto run_law = [&](const LawPhase& ph) {
-    // The nominal only feeds the shared-covariance mode, unused here; keep it at the estimate.
-    for (int d = 0; d < dim; ++d) b.nominal[d] = b.xh[d][0];
-    active.assign(1, 0);
-    ledger.reset(1);
-    setup.simulator.run(b, ph, proc, meas, step_counter, active, ledger, &timeouts, true);
-    out.steps_total += ledger.steps_total[0];
-    out.steps_boot += ledger.steps_boot[0];
-    out.steps_on += ledger.steps_on[0];
-    return ledger.collided[0] == 0;
+    return loop.run(st, ph, proc, meas, step_counter, out, recorder ? &*recorder : nullptr);
   };
 
   int i = 0, j = 0;
@@ -144,7 +214,7 @@ RobotOutcome simulate_robot(const Scenario& sc, const SimulationSetup& setup, co
     if (a == Action::end) {
       if (i != n)
         throw InputError("schedule", 0, "end", "`end` before the last decision point (i=" + std::to_string(i) + ")");
-      out.reached_target = point_in_polygon(sc.workspace.target, b.x[0][0], b.x[1][0]);
+      out.reached_target = point_in_polygon(sc.workspace.target, st.x[0], st.x[1]);
       break;
     }
     if (i >= n) throw InputError("schedule", 0, "end", "the last decision point must take `end`");
@@ -182,7 +252,6 @@ RobotOutcome simulate_robot(const Scenario& sc, const SimulationSetup& setup, co
       break;
     }
   }
-  out.timeouts = static_cast<std::uint32_t>(timeouts);
   if (recorder) recorder->finish();
   return out;
 }

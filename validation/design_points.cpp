@@ -1,5 +1,6 @@
 #include "validation/design_points.h"
 
+#include <cmath>
 #include <fmt/format.h>
 
 #include "solver/pareto_front.h"
@@ -63,6 +64,18 @@ DesignAnalysis compute_design_points(const TriangularMdp& mdp, const std::vector
     a.points.push_back(from_query(mdp, "tradeoff", q,
                                   fmt::format("minimum E_energy with P_targ >= {}", options.tradeoff_min_p_targ)));
   }
+  // Say where a chosen point coincides with an earlier one (the runs are still independent).
+  for (std::size_t k = 2; k < a.points.size(); ++k)
+    for (std::size_t m = 0; m < k; ++m) {
+      const ObjectiveValues& x = a.points[k].values;
+      const ObjectiveValues& y = a.points[m].values;
+      bool same = true;
+      for (Objective o : all_objectives()) same = same && std::abs(x.get(o) - y.get(o)) <= 1e-9 * (1.0 + std::abs(y.get(o)));
+      if (same) {
+        a.points[k].description += " (the same point as " + a.points[m].name + ")";
+        break;
+      }
+    }
   return a;
 }
 

@@ -8,7 +8,10 @@
 #include <sstream>
 
 #include "../abstraction/scenario_fixtures.h"
+#include "abstraction/belief_particles.h"
+#include "abstraction/law_simulator.h"
 #include "abstraction/mdp_builder.h"
+#include "abstraction/random_stream.h"
 #include "abstraction/scenario_loader.h"
 #include "abstraction/simulation_setup.h"
 #include "common/input_error.h"
@@ -131,6 +134,45 @@ TEST(ClosedLoopRobot, HalfPlaneCollisionMatchesTheClosedForm) {
   EXPECT_TRUE(r.p_coll.contains(p) || std::abs(r.p_coll.estimate - p) < 4 * se);
   EXPECT_NEAR(r.duration_s.estimate, dt, 1e-12);  // one step, collided or not
   EXPECT_EQ(r.duration_s.half_width(), 0.0);
+}
+
+// The validation's scalar loop is the abstraction's LawSimulator for one robot whose filter is
+// linearized at its own estimate: same streams, same steps, same end state.
+TEST(ClosedLoopRobot, OneOnLawEqualsTheLawSimulatorWithOneSlot) {
+  const Scenario sc = load_scenario_text(
+      scenario_yaml({{"waypoints", "[[2.0, 1.6]]"}, {"target", "[[1.5, 1.0], [2.5, 1.0], [2.5, 2.0], [1.5, 2.0]]"},
+                     {"abstraction", "{particles: 20, seed: 1}"}}),
+      "one-law.yaml");
+  const SimulationSetup setup(sc);
+  Schedule s(1);
+  s.set_probability(0, 0, Action::on, 1.0);
+  s.set_probability(1, 0, Action::end, 1.0);
+  s.set_probability(1, 1, Action::end, 1.0);
+  for (std::uint64_t run = 0; run < 20; ++run) {
+    const RobotOutcome out = simulate_robot(sc, setup, s, 5, run);
+    BeliefParticles b;
+    b.resize(setup.dynamics.dim(), 1);
+    for (int d = 0; d < b.dim; ++d) b.x[d][0] = b.xh[d][0] = setup.chain.initial[d];
+    b.P = Cov::Zero(b.dim, b.dim);
+    b.nominal = setup.chain.initial;
+    LawPhase ph;
+    ph.law = 1;
+    ph.wx = sc.waypoints[0].x_m;
+    ph.wy = sc.waypoints[0].y_m;
+    ph.on_after_steps = 0;
+    ph.q_target = &setup.chain.law(1).q;
+    const auto lo = static_cast<std::uint32_t>(run);
+    const RandomStream proc(StreamKey{5, lo, 0, kValidationProcessCode}, StreamPurpose::validation);
+    const RandomStream meas(StreamKey{5, lo, 0, kValidationMeasurementCode}, StreamPurpose::validation);
+    std::vector<std::uint32_t> active = {0};
+    ParticleLedger ledger;
+    ledger.reset(1);
+    std::uint64_t step = 0, timeouts = 0;
+    setup.simulator.run(b, ph, proc, meas, step, active, ledger, &timeouts, true);
+    EXPECT_EQ(out.steps_total, ledger.steps_total[0]) << "run " << run;
+    EXPECT_EQ(out.collided, ledger.collided[0] != 0) << "run " << run;
+    EXPECT_EQ(out.timeouts, timeouts) << "run " << run;
+  }
 }
 
 TEST(MonteCarlo, IsIdenticalForAnyThreadCount) {
