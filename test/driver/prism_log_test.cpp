@@ -93,3 +93,34 @@ TEST(PrismLog, MissingFileIsAnExternalErrorNamingIt) {
 
 }  // namespace
 }  // namespace tradeoff
+
+namespace tradeoff {
+namespace {
+
+TEST(PrismLog, RealErrorsOnTheExportedModel) {
+  PrismLog mixed = read_prism_log(games_fixture("tiny-scenario/mixed_p_objective.log"));
+  ASSERT_EQ(mixed.errors.size(), 1u);
+  EXPECT_EQ(mixed.errors[0].line, 46);
+  EXPECT_EQ(mixed.errors[0].text.rfind("Expression cannot occur in SMG multi-objective query", 0), 0u);
+  // The launcher script's own check of -javamaxmem: an Error: line before any banner.
+  PrismLog mem = read_prism_log(games_fixture("tiny-scenario/bad_javamaxmem.log"));
+  ASSERT_EQ(mem.errors.size(), 1u);
+  EXPECT_EQ(mem.errors[0].text, "Invalid value for -javamaxmem switch.");
+  EXPECT_TRUE(mem.program.empty());
+  PrismLog oom = read_prism_log(prism_fixture("tiny-scenario/oom_javamaxmem_3m.log"));
+  EXPECT_TRUE(oom.out_of_memory);
+  EXPECT_EQ(oom.errors.size(), 1u);
+  PrismLog timeout = read_prism_log(games_fixture("tiny-scenario/timeout_killed.log"));
+  EXPECT_EQ(timeout.program, "PRISM-games");
+  EXPECT_TRUE(timeout.results.empty());
+  EXPECT_TRUE(timeout.errors.empty());
+}
+
+TEST(PrismLog, VersionOutputsOfTheRealPrograms) {
+  EXPECT_EQ(test::slurp(prism_fixture("tiny-scenario/version.log")), "PRISM version 4.10.2-dev\n");
+  EXPECT_EQ(test::slurp(games_fixture("tiny-scenario/version.log")),
+            "PRISM-games version 3.2.5-dev\n");
+}
+
+}  // namespace
+}  // namespace tradeoff

@@ -170,3 +170,54 @@ TEST(PrismResults, GamesParetoSetMissingOrBroken) {
 
 }  // namespace
 }  // namespace tradeoff
+
+namespace tradeoff {
+namespace {
+
+// PRISM-games on the exported tiny scenario (objectives P_targ, P_coll, E_energy): the three
+// vertices the embedded solver finds exactly — (1, 0, 1217.18125), (0.999, 0.001,
+// 1114.96890625), (0.9915, 0.0085, 1009.9936875) — to the 4 printed decimals.
+TEST(PrismResults, GamesParetoSetOfExportedTinyScenario) {
+  auto path = games_fixture("tiny-scenario/pareto_3obj_eps0.log");
+  GamesParetoSet set = parse_games_pareto_set(slurp(path), path);
+  auto got = sorted(set.vertices);
+  std::vector<std::vector<double>> exact = {
+      {0.9915, 0.0085, 1009.9936875}, {0.999, 0.001, 1114.96890625}, {1.0, 0.0, 1217.18125}};
+  ASSERT_EQ(got.size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k) {
+    for (std::size_t d = 0; d < 3; ++d) EXPECT_NEAR(got[k][d], exact[k][d], 5e-5) << k << "," << d;
+  }
+  // Rays: less P_targ, more P_coll, more energy are all achievable (downward closure).
+  EXPECT_EQ(sorted(set.rays), sorted({{-1, 0, 0}, {0, 0, 1}, {0, 1, 0}}));
+}
+
+TEST(PrismResults, GamesDefaultEpsilonOnExportedTinyScenario) {
+  // Property order E_energy, P_targ, P_coll here; every vertex 0.01 worse in each objective.
+  auto path = games_fixture("tiny-scenario/pareto_3obj_default_eps.log");
+  auto got = sorted(parse_games_pareto_set(slurp(path), path).vertices);
+  ASSERT_EQ(got.size(), 3u);
+  EXPECT_NEAR(got[0][0], 1009.9936875 + 0.01, 5e-5);
+  EXPECT_NEAR(got[0][1], 0.9915 - 0.01, 5e-5);
+  EXPECT_NEAR(got[0][2], 0.0085 + 0.01, 5e-5);
+}
+
+TEST(PrismResults, TimeoutKilledLogsHaveNoAnswer) {
+  auto games = games_fixture("tiny-scenario/timeout_killed.log");
+  EXPECT_THROW(parse_games_pareto_set(slurp(games), games), InputError);
+  auto prism = prism_fixture("tiny-scenario/timeout_killed.log");
+  PrismLog log = read_prism_log(prism);
+  EXPECT_EQ(log.version, "4.10.2-dev");
+  EXPECT_THROW(single_result(log, prism), InputError);
+}
+
+TEST(PrismResults, LpAndValueIterationOfExportedTinyScenario) {
+  auto lp = prism_fixture("tiny-scenario/lp_min_energy.log");
+  auto vi = prism_fixture("tiny-scenario/vi_min_energy.log");
+  double a = single_result(read_prism_log(lp), lp).number;
+  double b = single_result(read_prism_log(vi), vi).number;
+  EXPECT_DOUBLE_EQ(a, 1068.779809999956);
+  EXPECT_NEAR(a, b, 1e-6);
+}
+
+}  // namespace
+}  // namespace tradeoff
