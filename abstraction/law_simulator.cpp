@@ -1,3 +1,9 @@
+// The particle kernel. Particles run in "lanes": contiguous structure-of-arrays copies of the
+// running particles, padded to a multiple of kLaneBlock, so that the per-step loops (random
+// numbers, Box-Muller, dynamics, filter update) vectorize. A particle's arithmetic never depends
+// on its lane, and its random numbers are keyed by its slot, so results are the same whatever
+// the lane layout, compaction or thread count. This file is compiled with -ffast-math (see
+// abstraction/CMakeLists.txt) so that GCC can call the vector versions of cos and log.
 #include "abstraction/law_simulator.h"
 
 #include <algorithm>
@@ -6,6 +12,189 @@
 #include "abstraction/kalman_filter.h"
 
 namespace tradeoff {
+namespace {
+
+constexpr std::size_t kLaneBlock = 8;
+
+struct Lanes {
+  std::size_t count = 0;  // padded size
+  std::array<std::vector<double>, kMaxStateDim> x, xh, noise;
+  std::vector<double> running;          // 1.0 while the particle runs this law, else 0.0
+  std::vector<std::uint32_t> slot;      // particle slot in the belief (keys the random streams)
+  std::vector<std::uint32_t> steps;     // steps run in this law
+  std::vector<std::uint8_t> collided;
+  std::array<std::vector<std::uint32_t>, 4> raw;  // Philox output words
+
+  void resize(std::size_t n) {
+    count = n;
+    for (int d = 0; d < kMaxStateDim; ++d) {
+      x[d].assign(n, 0.0);
+      xh[d].assign(n, 0.0);
+      noise[d].assign(n, 0.0);
+    }
+    running.assign(n, 0.0);
+    slot.assign(n, 0);
+    steps.assign(n, 0);
+    collided.assign(n, 0);
+    for (auto& r : raw) r.assign(n, 0);
+  }
+};
+
+std::size_t padded(std::size_t n) { return (n + kLaneBlock - 1) / kLaneBlock * kLaneBlock; }
+
+// noise[d][l] = standard normals for (slot[l], step) of `stream`, all lanes at once.
+void draw_normals(Lanes& L, const RandomStream& stream, std::uint32_t step) {
+  const std::size_t n = L.count;
+  const auto key = stream.key();
+  const std::uint32_t w2 = stream.word2(), w3 = stream.word3();
+  const std::uint32_t* __restrict slot = L.slot.data();
+  std::uint32_t* __restrict r0 = L.raw[0].data();
+  std::uint32_t* __restrict r1 = L.raw[1].data();
+  std::uint32_t* __restrict r2 = L.raw[2].data();
+  std::uint32_t* __restrict r3 = L.raw[3].data();
+  for (std::size_t l = 0; l < n; ++l) {
+    const RandomStream::Philox::ctr_type ctr = {{slot[l], step, w2, w3}};
+    const auto r = RandomStream::Philox()(ctr, key);
+    r0[l] = r.v[0];
+    r1[l] = r.v[1];
+    r2[l] = r.v[2];
+    r3[l] = r.v[3];
+  }
+  double* __restrict n0 = L.noise[0].data();
+  double* __restrict n1 = L.noise[1].data();
+  double* __restrict n2 = L.noise[2].data();
+  double* __restrict n3 = L.noise[3].data();
+  for (std::size_t l = 0; l < n; ++l) {
+    box_muller(r0[l], r1[l], n0[l], n1[l]);
+    box_muller(r2[l], r3[l], n2[l], n3[l]);
+  }
+}
+
+// One integration step of the true closed loop for every lane (masked by `running`).
+// The loops take their arrays as restrict parameters: that is what lets GCC vectorize them.
+__attribute__((noinline)) void step_linear(std::size_t n, double* __restrict x0, double* __restrict x1,
+                                           double* __restrict e0, double* __restrict e1,
+                                           const double* __restrict z0, const double* __restrict z1,
+                                           const double* __restrict run, const RobotDynamics& dyn_in,
+                                           double wx, double wy) {
+  constexpr RobotModel M = RobotModel::linear2d;
+  const RobotDynamics dyn = dyn_in;  // a local copy: its parameters cannot alias the lanes
+  const double noise = dyn.process_noise_scale();
+  const double zero[4] = {0, 0, 0, 0};
+  for (std::size_t l = 0; l < n; ++l) {
+    double xs[2] = {x0[l], x1[l]}, xe[2] = {e0[l], e1[l]}, u[2];
+    const double xi[2] = {z0[l], z1[l]};
+    dyn.control_t<M>(xe, wx, wy, u);
+    dyn.step_t<M>(xs, u, xi, noise);
+    dyn.step_t<M>(xe, u, zero, 0.0);
+    const double m = run[l];
+    x0[l] += m * (xs[0] - x0[l]);
+    x1[l] += m * (xs[1] - x1[l]);
+    e0[l] += m * (xe[0] - e0[l]);
+    e1[l] += m * (xe[1] - e1[l]);
+  }
+}
+
+template <RobotModel M>
+__attribute__((noinline)) void step_unicycle(std::size_t n, double* __restrict x0, double* __restrict x1,
+                                             double* __restrict x2, double* __restrict x3,
+                                             double* __restrict e0, double* __restrict e1,
+                                             double* __restrict e2, double* __restrict e3,
+                                             const double* __restrict z0, const double* __restrict z1,
+                                             const double* __restrict z2, const double* __restrict z3,
+                                             const double* __restrict run, const RobotDynamics& dyn_in,
+                                             double wx, double wy) {
+  const RobotDynamics dyn = dyn_in;
+  const double noise = dyn.process_noise_scale();
+  const double zero[4] = {0, 0, 0, 0};
+  for (std::size_t l = 0; l < n; ++l) {
+    double xs[4] = {x0[l], x1[l], x2[l], x3[l]}, xe[4] = {e0[l], e1[l], e2[l], e3[l]}, u[4];
+    const double xi[4] = {z0[l], z1[l], z2[l], z3[l]};
+    dyn.control_t<M>(xe, wx, wy, u);
+    dyn.step_t<M>(xs, u, xi, noise);
+    dyn.step_t<M>(xe, u, zero, 0.0);
+    const double m = run[l];
+    x0[l] += m * (xs[0] - x0[l]);
+    x1[l] += m * (xs[1] - x1[l]);
+    x2[l] += m * (xs[2] - x2[l]);
+    x3[l] += m * (xs[3] - x3[l]);
+    e0[l] += m * (xe[0] - e0[l]);
+    e1[l] += m * (xe[1] - e1[l]);
+    e2[l] += m * (xe[2] - e2[l]);
+    e3[l] += m * (xe[3] - e3[l]);
+  }
+}
+
+void step_lanes(Lanes& L, const RobotDynamics& dyn, double wx, double wy) {
+  switch (dyn.model()) {
+    case RobotModel::linear2d:
+      return step_linear(L.count, L.x[0].data(), L.x[1].data(), L.xh[0].data(), L.xh[1].data(),
+                         L.noise[0].data(), L.noise[1].data(), L.running.data(), dyn, wx, wy);
+    case RobotModel::unicycle:
+      return step_unicycle<RobotModel::unicycle>(
+          L.count, L.x[0].data(), L.x[1].data(), L.x[2].data(), L.x[3].data(), L.xh[0].data(),
+          L.xh[1].data(), L.xh[2].data(), L.xh[3].data(), L.noise[0].data(), L.noise[1].data(),
+          L.noise[2].data(), L.noise[3].data(), L.running.data(), dyn, wx, wy);
+    case RobotModel::rover:
+      return step_unicycle<RobotModel::rover>(
+          L.count, L.x[0].data(), L.x[1].data(), L.x[2].data(), L.x[3].data(), L.xh[0].data(),
+          L.xh[1].data(), L.xh[2].data(), L.xh[3].data(), L.noise[0].data(), L.noise[1].data(),
+          L.noise[2].data(), L.noise[3].data(), L.running.data(), dyn, wx, wy);
+  }
+}
+
+// x_hat += K (x + sigma * xi - x_hat) for every running lane; H = I.
+template <int D>
+__attribute__((noinline)) void measure(std::size_t n, double* const* __restrict e_in,
+                                       const double* const* __restrict x_in,
+                                       const double* const* __restrict z_in,
+                                       const double* __restrict run, const double (&k)[4][4],
+                                       double sigma) {
+  double* __restrict e0 = e_in[0];
+  double* __restrict e1 = e_in[1];
+  double* __restrict e2 = e_in[D > 2 ? 2 : 0];
+  double* __restrict e3 = e_in[D > 2 ? 3 : 0];
+  const double* __restrict x0 = x_in[0];
+  const double* __restrict x1 = x_in[1];
+  const double* __restrict x2 = x_in[D > 2 ? 2 : 0];
+  const double* __restrict x3 = x_in[D > 2 ? 3 : 0];
+  const double* __restrict z0 = z_in[0];
+  const double* __restrict z1 = z_in[1];
+  const double* __restrict z2 = z_in[D > 2 ? 2 : 0];
+  const double* __restrict z3 = z_in[D > 2 ? 3 : 0];
+  double kk[4][4];
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) kk[r][c] = k[r][c];
+  for (std::size_t l = 0; l < n; ++l) {
+    const double m = run[l];
+    const double i0 = x0[l] + sigma * z0[l] - e0[l], i1 = x1[l] + sigma * z1[l] - e1[l];
+    if constexpr (D == 2) {
+      e0[l] += m * (kk[0][0] * i0 + kk[0][1] * i1);
+      e1[l] += m * (kk[1][0] * i0 + kk[1][1] * i1);
+    } else {
+      const double i2 = x2[l] + sigma * z2[l] - e2[l], i3 = x3[l] + sigma * z3[l] - e3[l];
+      e0[l] += m * (kk[0][0] * i0 + kk[0][1] * i1 + kk[0][2] * i2 + kk[0][3] * i3);
+      e1[l] += m * (kk[1][0] * i0 + kk[1][1] * i1 + kk[1][2] * i2 + kk[1][3] * i3);
+      e2[l] += m * (kk[2][0] * i0 + kk[2][1] * i1 + kk[2][2] * i2 + kk[2][3] * i3);
+      e3[l] += m * (kk[3][0] * i0 + kk[3][1] * i1 + kk[3][2] * i2 + kk[3][3] * i3);
+    }
+  }
+}
+
+void measure_lanes(Lanes& L, int dim, const Cov& K, double sigma) {
+  double k[4][4] = {};
+  for (int r = 0; r < dim; ++r)
+    for (int c = 0; c < dim; ++c) k[r][c] = K(r, c);
+  double* e[4] = {L.xh[0].data(), L.xh[1].data(), L.xh[2].data(), L.xh[3].data()};
+  const double* x[4] = {L.x[0].data(), L.x[1].data(), L.x[2].data(), L.x[3].data()};
+  const double* z[4] = {L.noise[0].data(), L.noise[1].data(), L.noise[2].data(), L.noise[3].data()};
+  if (dim == 2)
+    measure<2>(L.count, e, x, z, L.running.data(), k, sigma);
+  else
+    measure<4>(L.count, e, x, z, L.running.data(), k, sigma);
+}
+
+}  // namespace
 
 LawSimulator::LawSimulator(const RobotDynamics& dynamics, const CollisionMap& collision,
                            SensorTiming sensors, double eps_mean_m, double eps_var,
@@ -23,20 +212,57 @@ std::uint64_t LawSimulator::run(BeliefParticles& b, const LawPhase& phase,
                                 std::uint64_t& step_counter, std::vector<std::uint32_t>& active,
                                 ParticleLedger& ledger, std::uint64_t* timeouts,
                                 bool linearize_at_estimate) const {
-  const int n = dyn_.dim();
+  const int dim = dyn_.dim();
   const bool triggered = phase.on_after_steps >= 0;
-  const double noise = dyn_.process_noise_scale();
   const Cov Qd = dyn_.process_covariance();
   const double eps2 = eps_mean_m_ * eps_mean_m_;
   std::uint64_t particle_steps = 0;
-  double u[kMaxStateDim], xi[kMaxStateDim], xs[kMaxStateDim], xe[kMaxStateDim];
 
+  // Copy the running particles into lanes; padding lanes never run.
+  Lanes L;
+  L.resize(padded(active.size()));
+  std::size_t live = active.size();
+  for (std::size_t l = 0; l < live; ++l) {
+    const std::uint32_t p = active[l];
+    L.slot[l] = p;
+    L.running[l] = 1.0;
+    for (int d = 0; d < dim; ++d) {
+      L.x[d][l] = b.x[d][p];
+      L.xh[d][l] = b.xh[d][p];
+    }
+  }
+  // Padding lanes hold a harmless copy of lane 0 so that no NaN can arise in them.
+  for (std::size_t l = live; l < L.count; ++l)
+    for (int d = 0; d < dim; ++d) {
+      L.x[d][l] = live ? L.x[d][0] : 0.0;
+      L.xh[d][l] = live ? L.xh[d][0] : 0.0;
+    }
+
+  auto retire = [&](std::size_t l) {  // hand a lane's particle back to the belief and ledger
+    const std::uint32_t p = L.slot[l];
+    for (int d = 0; d < dim; ++d) {
+      b.x[d][p] = L.x[d][l];
+      b.xh[d][p] = L.xh[d][l];
+    }
+    const std::uint32_t s = L.steps[l];
+    ledger.steps_total[p] += s;
+    if (triggered) {
+      const std::uint32_t before = static_cast<std::uint32_t>(phase.on_after_steps);
+      const std::uint32_t off_part = std::min(s, before);
+      if (phase.booting) ledger.steps_boot[p] += off_part;
+      ledger.steps_on[p] += s - off_part;
+    } else if (phase.booting) {
+      ledger.steps_boot[p] += s;
+    }
+    if (L.collided[l]) ledger.collided[p] = 1;
+  };
+
+  std::size_t running = live;
   for (int t = 0;; ++t) {
     if (!triggered && t >= phase.fixed_steps) break;
-    if (active.empty()) break;
+    if (running == 0) break;
     if (triggered && t >= timeout_steps_) {
-      if (timeouts) *timeouts += active.size();
-      active.clear();
+      if (timeouts) *timeouts += running;
       break;
     }
     const bool loc_on = triggered && t >= phase.on_after_steps;
@@ -44,39 +270,24 @@ std::uint64_t LawSimulator::run(BeliefParticles& b, const LawPhase& phase,
     if (triggered && t == phase.on_after_steps && t > 0) b.steps_since_measurement = 0;
 
     // Shared covariance, linearized along the nominal (or this robot's own estimate).
-    const double* lin = b.nominal.data();
-    if (linearize_at_estimate) {
-      for (int d = 0; d < n; ++d) xe[d] = b.xh[d][0];
-      lin = xe;
-    }
-    const Cov F = dyn_.transition_jacobian(lin);
-    covariance_predict(b.P, F, Qd);
+    double lin[kMaxStateDim];
+    for (int d = 0; d < dim; ++d) lin[d] = linearize_at_estimate ? L.xh[d][0] : b.nominal[d];
+    covariance_predict(b.P, dyn_.transition_jacobian(lin), Qd);
+    double u[kMaxStateDim];
     dyn_.control(b.nominal.data(), phase.wx, phase.wy, u);
     dyn_.predict(b.nominal.data(), u);
 
-    // One step of the true closed loop for every running particle.
-    for (std::uint32_t p : active) {
-      for (int d = 0; d < n; ++d) {
-        xs[d] = b.x[d][p];
-        xe[d] = b.xh[d][p];
+    for (std::size_t l = 0; l < L.count; ++l) L.steps[l] += L.running[l] > 0.0 ? 1 : 0;
+    particle_steps += running;
+    draw_normals(L, process_noise, static_cast<std::uint32_t>(step_counter));
+    step_lanes(L, dyn_, phase.wx, phase.wy);
+    for (std::size_t l = 0; l < L.count; ++l) {
+      if (L.running[l] > 0.0 && coll_.collides(L.x[0][l], L.x[1][l])) {
+        L.collided[l] = 1;
+        L.running[l] = 0.0;
+        --running;
       }
-      dyn_.control(xe, phase.wx, phase.wy, u);
-      process_noise.normal4(p, step_counter, xi);
-      dyn_.step(xs, u, xi, noise);
-      dyn_.predict(xe, u);
-      for (int d = 0; d < n; ++d) {
-        b.x[d][p] = xs[d];
-        b.xh[d][p] = xe[d];
-      }
-      ledger.steps_total[p] += 1;
-      if (loc_on)
-        ledger.steps_on[p] += 1;
-      else if (phase.booting)
-        ledger.steps_boot[p] += 1;
-      if (coll_.collides(xs[0], xs[1])) ledger.collided[p] = 1;
     }
-    particle_steps += active.size();
-    if (phase.observer) phase.observer->on_step(b, loc_on, phase.booting);
 
     // Measurement z = x + v at the active sensor's rate; the gain is shared (H = I).
     const int period = loc_on ? sensors_.localization_steps : sensors_.odometry_steps;
@@ -86,33 +297,64 @@ std::uint64_t LawSimulator::run(BeliefParticles& b, const LawPhase& phase,
       b.steps_since_measurement = 0;
       measured = true;
       const Cov K = covariance_update(b.P, sigma);
-      double innov[kMaxStateDim];
-      for (std::uint32_t p : active) {
-        if (ledger.collided[p]) continue;
-        measurement_noise.normal4(p, step_counter, xi);
-        for (int d = 0; d < n; ++d) innov[d] = b.x[d][p] + sigma * xi[d] - b.xh[d][p];
-        for (int r = 0; r < n; ++r) {
-          double corr = 0.0;
-          for (int c = 0; c < n; ++c) corr += K(r, c) * innov[c];
-          b.xh[r][p] += corr;
-        }
-      }
+      draw_normals(L, measurement_noise, static_cast<std::uint32_t>(step_counter));
+      measure_lanes(L, dim, K, sigma);
     }
 
     // Trigger of eq. (termrule) once localization is on, checked when the estimate is new.
-    const bool check_trigger = loc_on && measured && phase.q_target != nullptr &&
-                               (b.P - *phase.q_target).cwiseAbs().maxCoeff() < eps_var_;
-    std::size_t keep = 0;
-    for (std::uint32_t p : active) {
-      if (ledger.collided[p]) continue;
-      if (check_trigger) {
-        const double ex = b.xh[0][p] - phase.wx, ey = b.xh[1][p] - phase.wy;
-        if (ex * ex + ey * ey < eps2) continue;  // law finished for this particle
+    if (loc_on && measured && phase.q_target != nullptr &&
+        (b.P - *phase.q_target).cwiseAbs().maxCoeff() < eps_var_) {
+      for (std::size_t l = 0; l < L.count; ++l) {
+        if (L.running[l] == 0.0) continue;
+        const double ex = L.xh[0][l] - phase.wx, ey = L.xh[1][l] - phase.wy;
+        if (ex * ex + ey * ey < eps2) {
+          L.running[l] = 0.0;
+          --running;
+        }
       }
-      active[keep++] = p;
     }
-    active.resize(keep);
     ++step_counter;
+
+    // Compact when most lanes have stopped: retire the stopped ones, keep the order.
+    if (running > 0 && running * 2 < live && live > 4 * kLaneBlock) {
+      std::size_t keep = 0;
+      for (std::size_t l = 0; l < live; ++l) {
+        if (L.running[l] == 0.0) {
+          retire(l);
+          continue;
+        }
+        if (keep != l) {
+          L.slot[keep] = L.slot[l];
+          L.steps[keep] = L.steps[l];
+          L.collided[keep] = L.collided[l];
+          for (int d = 0; d < dim; ++d) {
+            L.x[d][keep] = L.x[d][l];
+            L.xh[d][keep] = L.xh[d][l];
+          }
+        }
+        L.running[keep] = 1.0;
+        ++keep;
+      }
+      live = keep;
+      const std::size_t n = padded(live);
+      for (std::size_t l = live; l < n; ++l) {
+        L.running[l] = 0.0;
+        L.collided[l] = 0;
+        for (int d = 0; d < dim; ++d) {
+          L.x[d][l] = L.x[d][0];
+          L.xh[d][l] = L.xh[d][0];
+        }
+      }
+      L.count = n;
+    }
+  }
+
+  // Everything still in a lane goes back; `active` keeps the particles still running (for a
+  // time-triggered law: the survivors), in slot order.
+  active.clear();
+  for (std::size_t l = 0; l < live; ++l) {
+    retire(l);
+    if (L.running[l] > 0.0 && !triggered) active.push_back(L.slot[l]);
   }
   return particle_steps;
 }
