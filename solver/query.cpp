@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "common/input_error.h"
+#include "solver/column_generation.h"
 #include "solver/compiled_mdp.h"
 #include "solver/evaluator.h"
 #include "solver/weighted_sum.h"
@@ -227,6 +228,11 @@ Query achievability_query(const std::vector<Objective>& objectives, const Object
 const char* query_status_name(QueryStatus s) { return s == QueryStatus::optimal ? "optimal" : "infeasible"; }
 
 QueryResult solve_query(const TriangularMdp& mdp, const Query& query) {
+  if (mdp.choice_count() > kOccupationLpMaxChoices) return solve_query_by_columns(mdp, query);
+  return solve_query_by_occupation(mdp, query);
+}
+
+QueryResult solve_query_by_occupation(const TriangularMdp& mdp, const Query& query) {
   CompiledMdp m(mdp);
   // Rows: one per constraint, then the optimized objective; each scaled by its objective's
   // range over all schedules, so that energies of 1e4 J sit beside probabilities of 1e-3.

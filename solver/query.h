@@ -58,6 +58,12 @@ struct QueryResult {
   std::string message;  // one line for people
 };
 
+// MDPs with more state-action pairs than kOccupationLpMaxChoices (about n = 140 waypoints) are
+// solved by column generation instead (solver/column_generation.h): same answer, same result
+// type, but GLPK's simplex on the full occupation LP would take minutes there.
+constexpr std::size_t kOccupationLpMaxChoices = 20000;
 QueryResult solve_query(const TriangularMdp& mdp, const Query& query);
+// The occupation-measure LP whatever the size (tests compare both methods).
+QueryResult solve_query_by_occupation(const TriangularMdp& mdp, const Query& query);
 
 }  // namespace tradeoff

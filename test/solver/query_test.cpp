@@ -2,6 +2,7 @@
 // with an independent LP over the front's vertices, infeasibility reporting, achievability, and
 // the query's schedule evaluating back to the LP's value.
 #include "solver/query.h"
+#include "solver/column_generation.h"
 
 #include <glpk.h>
 #include <gtest/gtest.h>
@@ -154,6 +155,46 @@ TEST(Query, ParsesAndRejectsConstraintText) {
   EXPECT_THROW(parse_constraints("P_tar>=0.9", "cli", "--subject-to"), InputError);
   EXPECT_THROW(parse_constraints("P_targ>=x", "cli", "--subject-to"), InputError);
   EXPECT_THROW(parse_constraints("", "cli", "--subject-to"), InputError);
+}
+
+}  // namespace
+}  // namespace tradeoff
+
+namespace tradeoff {
+namespace {
+
+TEST(QueryByColumns, AgreesWithTheOccupationLp) {
+  const std::vector<std::string> queries = {"P_targ>=0.6", "P_targ>=0.5,P_coll<=0.3", "E_energy<=2000,P_coll<=0.4"};
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    RandomTriangularOptions o;
+    o.waypoints = 12;
+    o.seed = seed;
+    const TriangularMdp mdp = random_triangular_mdp(o);
+    for (const std::string& text : queries) {
+      SCOPED_TRACE(text);
+      Query q;
+      q.constraints = parse_constraints(text, "test", "constraints");
+      q.optimize = text[0] == 'E' ? Objective::p_targ : Objective::e_energy;
+      q.maximize = text[0] == 'E';
+      const QueryResult a = solve_query_by_occupation(mdp, q);
+      const QueryResult b = solve_query_by_columns(mdp, q);
+      ASSERT_EQ(a.status, b.status);
+      if (a.status == QueryStatus::optimal) {
+        const double scale = std::max(1.0, std::abs(a.lp_value));
+        EXPECT_NEAR(a.lp_value, b.lp_value, 1e-9 * scale);
+        EXPECT_NEAR(b.values.get(*q.optimize), b.lp_value, 1e-9 * scale);
+      } else {
+        EXPECT_NEAR(a.relaxation, b.relaxation, 1e-9);
+      }
+    }
+  }
+  // The tiny model's known answer and its infeasible query.
+  Query q;
+  q.optimize = Objective::e_energy;
+  q.constraints = parse_constraints("P_targ>=0.9,P_coll<=0.05", "test", "constraints");
+  EXPECT_NEAR(solve_query_by_columns(test::tiny_nm_mdp(), q).lp_value, 3.5077255871446, 1e-12);
+  q.constraints = parse_constraints("P_targ>=0.99,P_coll<=0.01", "test", "constraints");
+  EXPECT_EQ(solve_query_by_columns(test::tiny_nm_mdp(), q).status, QueryStatus::infeasible);
 }
 
 }  // namespace
