@@ -173,6 +173,10 @@ int run_crosscheck(const std::vector<std::string>& args) {
     PrismParetoResult games = prism_games_pareto(mdp, objectives, prism, out_dir, 0.0);
     ParetoComparison cmp = compare_fronts(front, games);
     print_front_comparison(report, cmp, front, games);
+    report << fmt::format("time: embedded solver {:.3f} s, PRISM-games {:.2f} s (whole run, JVM start "
+                          "included): ratio {:.0f}\n\n",
+                          front.stats.time_s, games.elapsed_s,
+                          front.stats.time_s > 0 ? games.elapsed_s / front.stats.time_s : 0.0);
     agree = agree && cmp.agree;
   }
   if (only != "prism-games") {
