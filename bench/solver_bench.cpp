@@ -1,7 +1,7 @@
 // Speed of the embedded solver on synthetic triangular MDPs (solver/random_mdp.h) with n = 100,
-// 300 and 1000 waypoints (about 5,000 to 500,000 states): the full 3-objective Pareto front,
-// one weighted-sum backward pass, and one forward evaluation. Counters report the front's size,
-// the number of weight queries and the peak resident memory.
+// 300 and 1000 waypoints (about 5,000 to 500,000 states): the full Pareto front (3 and 4
+// objectives), a constrained query, one weighted-sum backward pass and one forward evaluation.
+// Counters: the front's size, the number of weight queries and the resident memory.
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 #include <unistd.h>
@@ -13,6 +13,7 @@
 #include "solver/compiled_mdp.h"
 #include "solver/evaluator.h"
 #include "solver/pareto_front.h"
+#include "solver/query.h"
 #include "solver/random_mdp.h"
 #include "solver/weighted_sum.h"
 
@@ -87,6 +88,19 @@ void BM_ParetoFront4(benchmark::State& state) {
   state.counters["oracle_calls"] = static_cast<double>(f.stats.oracle_calls);
 }
 BENCHMARK(BM_ParetoFront4)->Arg(100)->Arg(300)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// "minimize E_energy subject to P_targ >= 0.5": the occupation LP below 20,000 state-action
+// pairs, column generation above.
+void BM_ConstrainedQuery(benchmark::State& state) {
+  const TriangularMdp& mdp = synthetic(static_cast<int>(state.range(0)));
+  Query q;
+  q.optimize = Objective::e_energy;
+  q.constraints = {{Objective::p_targ, Relation::at_least, 0.5}};
+  QueryResult r;
+  for (auto _ : state) benchmark::DoNotOptimize((r = solve_query(mdp, q)).lp_value);
+  state.counters["feasible"] = r.status == QueryStatus::optimal ? 1 : 0;
+}
+BENCHMARK(BM_ConstrainedQuery)->Arg(40)->Arg(100)->Arg(300)->Arg(1000)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 void BM_WeightedSumPass(benchmark::State& state) {
   const CompiledMdp m(synthetic(static_cast<int>(state.range(0))));
