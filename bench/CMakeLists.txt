@@ -5,3 +5,6 @@ target_link_libraries(validation_bench PRIVATE tradeoff_validation benchmark::be
 target_compile_definitions(validation_bench PRIVATE TRADEOFF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_executable(solver_bench solver_bench.cpp)
 target_link_libraries(solver_bench PRIVATE tradeoff_solver benchmark::benchmark)
+add_executable(abstraction_bench abstraction_bench.cpp)
+target_link_libraries(abstraction_bench PRIVATE tradeoff_abstraction benchmark::benchmark)
+target_compile_definitions(abstraction_bench PRIVATE TRADEOFF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
