@@ -67,13 +67,18 @@ def clearance(ws, p, radius=0.0):
 def legs_to_waypoints(start, points, n):
     """n waypoints along the polyline start -> points[0] -> ...: every point is a waypoint and
     each leg gets a share of the rest in proportion to its length (largest remainders), at least
-    one, so the spacing is as even as the legs allow."""
-    pts = [start] + [tuple(p) for p in points]
+    one, so the spacing is as even as the legs allow. A point given as (x, y, 1) ends a leg that
+    is a single chord (a corner cut: no waypoint may fall inside it)."""
+    pts = [start] + [tuple(p[:2]) for p in points]
+    single = [len(p) > 2 for p in points]
     lengths = [math.hypot(pts[k + 1][0] - pts[k][0], pts[k + 1][1] - pts[k][1]) for k in range(len(points))]
     total = sum(lengths)
-    share = [max(1.0, n * l / total) for l in lengths]
+    free_n = n - sum(single)
+    free_len = sum(l for l, one in zip(lengths, single) if not one)
+    share = [1.0 if one else max(1.0, free_n * l / free_len) for l, one in zip(lengths, single)]
     counts = [int(x) for x in share]
-    for k in sorted(range(len(counts)), key=lambda k: counts[k] - share[k])[: n - sum(counts)]:
+    order = sorted((k for k in range(len(counts)) if not single[k]), key=lambda k: counts[k] - share[k])
+    for k in order[: n - sum(counts)]:
         counts[k] += 1
     assert sum(counts) == n, "too many legs for the waypoint count"
     out = []
@@ -92,6 +97,11 @@ def corner_cut(corner, u, v, offset, clear):
     x = (corner[0] - offset * v[0] + offset * u[0], corner[1] - offset * v[1] + offset * u[1])
     p = 2 * offset - clear * math.sqrt(2)
     return (x[0] - p * u[0], x[1] - p * u[1]), (x[0] + p * v[0], x[1] + p * v[1])
+
+
+def one(p):
+    """Marks p as the end of a single-chord leg (see legs_to_waypoints)."""
+    return (p[0], p[1], 1)
 
 
 def gate_blocks(centre, clear, nw_extent, se_extent):
@@ -159,8 +169,8 @@ def unicycle_routes(ws):
             about="between narrow obstacles: the diagonal through the two gates formed by the "
                   "corners of block-nw1/block-se1 and block-nw2/block-se2"),
         "unicycle-winding": dict(
-            n=39, legs=[(3.0, se1_y0 - o), a1, b1, a2, b2, (x_up, b2[1]), a3, b3, (8.0, b3[1]),
-                        U_TARGET],
+            n=39, legs=[(3.0, se1_y0 - o), a1, one(b1), a2, one(b2), (x_up, b2[1]), a3, one(b3),
+                        (8.0, b3[1]), U_TARGET],
             about="winding around obstacles: under, round and over block-se1, then up beside and "
                   "over block-nw2, cutting their corners"),
     }
@@ -208,6 +218,91 @@ UNICYCLE_CONTROLLER = """  v_min_mps: 0.05
   eps_var: 1.0e-5             # ... and P within 1e-5 of Q_i
   timeout_s: 150
   reach_radius_m: 0.06        # Delta t_i: the noise-free loop enters 6 cm of the waypoint"""
+
+
+# The hardware case (paper Sec. VI-C): workspace [0,10] x [0,5], four blocks standing alternately
+# on the top and the bottom wall, the route weaving through the corridors between them and
+# cutting the corners on the inside of its six turns.
+H_OFFSET_M = 0.35      # the route runs this far from the faces (corridors are twice as wide)
+H_CUT_CLEAR_M = 0.13   # the corner-cutting chords pass this far from the corners
+H_START = (0.6, 1.15)
+H_TARGET = (9.3, 3.85)
+H_TARGET_HALF_M = 0.15
+H_N = 40
+
+
+def hardware_field():
+    o = H_OFFSET_M
+    w = 1.0  # block width
+    x, blocks = 2.0, []
+    for k in range(4):
+        low = k % 2 == 1  # standing on the bottom wall
+        blocks.append((f"block-{k + 1}", rect(x, 0.0, x + w, 3.5) if low else rect(x, 1.5, x + w, 5.0)))
+        x += w + 2 * o
+    return {"bounds": (0.0, 10.0, 0.0, 5.0), "obstacles": blocks}
+
+
+def hardware_route(ws):
+    o, c = H_OFFSET_M, H_CUT_CLEAR_M
+    E, N, S = (1, 0), (0, 1), (0, -1)
+    b = [poly for _, poly in ws["obstacles"]]
+    legs = []
+    # (corner, heading before, heading after) of the six turns, in order.
+    turns = [((b[0][1][0], 1.5), E, N), ((b[1][0][0], 3.5), N, E), ((b[1][1][0], 3.5), E, S),
+             ((b[2][0][0], 1.5), S, E), ((b[2][1][0], 1.5), E, N), ((b[3][0][0], 3.5), N, E)]
+    for corner, u, v in turns:
+        a, b_end = corner_cut(corner, u, v, o, c)
+        legs += [a, (b_end[0], b_end[1], 1)]
+    legs.append(H_TARGET)
+    return legs
+
+
+HARDWARE_VARIANTS = {
+    # name: (localization rate, base power, the computer)
+    "hardware-ipc": (10, 44.0, "IPC (i3 barebone): localization processed at 10 Hz, base power 44 W"),
+    "hardware-ipc2": (16, 42.0, "IPC2 (i5 barebone): localization processed at 16 Hz, base power 42 W"),
+}
+
+HARDWARE_CONTROLLER = """  lqr: {q: 1.0, r: 1.0}
+  eps_mean_m: 0.012           # trigger: the estimate within 12 mm of the waypoint ...
+  eps_var: 1.0e-4             # ... and P within 1e-4 m^2 of Q (exact Kalman: always once on)
+  timeout_s: 60
+  reach_radius_m: 0.045       # Delta t_i: the noise-free loop enters 4.5 cm of the waypoint"""
+
+
+def hardware_yaml(name, ws, wps, length):
+    rate, base, about = HARDWARE_VARIANTS[name]
+    cx, cy = H_TARGET
+    h = H_TARGET_HALF_M
+    return f"""# {name}: the linear 2-D robot of the paper's hardware comparison (Sec. VI-C) with the
+# {about}.
+# The two hardware scenarios differ only in those two figures. {len(wps)} waypoints,
+# {length / len(wps):.3f} m apart on average along a {length:.2f} m route that weaves between four blocks.
+# Generated by scripts/make-scenarios.py; docs/scenarios.md gives the geometry and calibration.
+name: {name}
+model: linear2d
+dt_s: 0.0125                  # 80 steps/s: odometry every 4 steps, localization every {80 // rate}
+process_noise:
+  sigma_w: 0.07
+sensors:
+  odometry: {{sigma: 0.2, rate_hz: 20}}
+  localization: {{sigma: 0.03, rate_hz: {rate}}}
+controller:
+{HARDWARE_CONTROLLER}
+workspace:
+  bounds: {{x_min_m: 0, x_max_m: 10, y_min_m: 0, y_max_m: 5}}
+  obstacles:
+{obstacles_yaml(ws['obstacles'])}
+  target: {poly_yaml(rect(cx - h, cy - h, cx + h, cy + h))}
+trajectory:
+  initial_state: [{fmt(H_START[0])}, {fmt(H_START[1])}]   # x1_m, x2_m
+  waypoints:
+{waypoints_yaml(wps)}
+localization_module: {{boot_time_s: 5.0, boot_energy_j: 40.0, on_power_w: 8.0}}
+power: {{base_w: {base}}}
+abstraction: {{particles: 10000, seed: 1}}
+objectives: [P_targ, P_coll, E_energy, E_duration]
+"""
 
 
 # ---------------------------------------------------------------------------------------------
@@ -265,6 +360,11 @@ def main(argv):
         wps, length = legs_to_waypoints(U_START, spec["legs"], spec["n"])
         report(name, ws, U_START, wps)
         files[name] = unicycle_yaml(name, spec, ws, wps, length)
+    ws = hardware_field()
+    wps, length = legs_to_waypoints(H_START, hardware_route(ws), H_N)
+    report("hardware", ws, H_START, wps)
+    for name in HARDWARE_VARIANTS:
+        files[name] = hardware_yaml(name, ws, wps, length)
     if check:
         return 0
     for name, text in files.items():
