@@ -125,6 +125,7 @@ int run_crosscheck(const std::vector<std::string>& args) {
   po::options_description opts("options");
   std::string out_dir, objectives_text = "P_targ,P_coll,E_energy", minimize, maximize, subject_to;
   std::string only;
+  int vertex_strategies = 0;
   PrismOptions prism;
   opts.add_options()
       ("out", po::value(&out_dir)->required(), "output directory holding mdp.json")
@@ -135,7 +136,10 @@ int run_crosscheck(const std::vector<std::string>& args) {
       ("maximize", po::value(&maximize), "... or to maximize")
       ("subject-to", po::value(&subject_to), "constraints of the extra query, e.g. "
        "\"P_targ>=0.99,P_coll<=0.01\"")
-      ("only", po::value(&only), "run only 'prism' or only 'prism-games'");
+      ("only", po::value(&only), "run only 'prism' or only 'prism-games'")
+      ("vertex-strategies", po::value(&vertex_strategies)->default_value(0),
+       "also reproduce the first N embedded vertices with PRISM's LP (one run each) and check "
+       "that PRISM's strategies achieve them on our MDP");
   add_prism_options(opts, prism);
   po::positional_options_description pos;
   pos.add("out", 1);
@@ -206,6 +210,30 @@ int run_crosscheck(const std::vector<std::string>& args) {
     }
     print_query_comparisons(report, rows, solver);
     for (const auto& r : rows) agree = agree && r.agree;
+    const int count = std::min<int>(vertex_strategies, static_cast<int>(front.vertices.size()));
+    if (count > 0) {
+      // Optimize the energy when it is an objective (the paper's question), else the first.
+      const bool has_energy = std::find(objectives.begin(), objectives.end(), Objective::e_energy) !=
+                              objectives.end();
+      const Objective optimized = has_energy ? Objective::e_energy : objectives.front();
+      report << fmt::format("\nVertices reproduced by PRISM's LP ({} with the other objectives "
+                            "constrained at the vertex), tolerance {}\n",
+                            objective_name(optimized), kVertexStrategyTolerance.text());
+      for (int k = 0; k < count; ++k) {
+        Query q = point_query(objectives, front.vertices[k].values, optimized);
+        PrismQueryResult lp = prism_lp_schedule(mdp, q, prism, out_dir, fmt::format("lp-vertex-{}", k + 1));
+        VertexStrategyCheck c = compare_vertex_strategy(front, k, lp, optimized);
+        std::string line = fmt::format("vertex {:>3}: PRISM value {:>16}", k + 1,
+                                       c.prism_feasible ? number(c.prism_value) : "infeasible");
+        for (std::size_t d = 0; d < objectives.size(); ++d) {
+          line += fmt::format(" | {} vertex {} strategy {}", objective_name(objectives[d]),
+                              number(c.vertex_values[d]),
+                              c.strategy_values.empty() ? "-" : number(c.strategy_values[d]));
+        }
+        report << line << " | " << (c.agree ? "ok" : "DIFFERS") << "\n";
+        agree = agree && c.agree;
+      }
+    }
   }
   report << fmt::format("\nresult: {}\n", agree ? "the solvers agree within the stated tolerances"
                                                 : "the solvers DIFFER beyond the stated tolerances");

@@ -110,6 +110,27 @@ std::string query_text(const Query& query) {
   return text;
 }
 
+VertexStrategyCheck compare_vertex_strategy(const ParetoFront& front, int vertex,
+                                            const PrismQueryResult& prism, Objective optimized) {
+  VertexStrategyCheck check;
+  check.vertex = vertex;
+  check.optimized = optimized;
+  check.prism_feasible = prism.status == QueryStatus::optimal;
+  check.prism_value = prism.prism_value;
+  const ObjectiveValues& v = front.vertices.at(static_cast<std::size_t>(vertex)).values;
+  check.vertex_values = in_order(v, front.objectives);
+  check.agree = check.prism_feasible && prism.has_strategy &&
+                kVertexStrategyTolerance.accepts(prism.prism_value, v.get(optimized));
+  if (prism.has_strategy) {
+    check.strategy_values = in_order(prism.evaluated, front.objectives);
+    for (std::size_t k = 0; k < front.objectives.size(); ++k) {
+      check.agree = check.agree &&
+                    kVertexStrategyTolerance.accepts(check.strategy_values[k], check.vertex_values[k]);
+    }
+  }
+  return check;
+}
+
 QueryComparison compare_query(const Query& query, const QueryResult& embedded,
                               const PrismQueryResult& prism) {
   QueryComparison cmp;

@@ -28,6 +28,8 @@ struct Tolerance {
 inline constexpr Tolerance kGamesVertexTolerance{5e-5, 1e-5};
 inline constexpr Tolerance kPrismLpTolerance{1e-9, 1e-7};
 inline constexpr Tolerance kAdversaryTolerance{1e-9, 1e-4};
+// A vertex reproduced by PRISM's LP with point_query's constraints relaxed by 1e-9.
+inline constexpr Tolerance kVertexStrategyTolerance{1e-8, 1e-4};
 
 struct VertexMatch {
   int embedded = -1;  // index into the embedded front's vertices (-1: none)
@@ -65,6 +67,22 @@ struct QueryComparison {
 
 QueryComparison compare_query(const Query& query, const QueryResult& embedded,
                               const PrismQueryResult& prism);
+
+// A Pareto vertex reproduced by PRISM's LP: point_query(vertex) is run with -lp; PRISM's value
+// must equal the vertex's value of the optimized objective, and PRISM's strategy evaluated on
+// our MDP must reproduce every objective of the vertex, both within kVertexStrategyTolerance
+// (the adversary's 6 digits plus the 1e-9 relaxation of point_query's constraints).
+struct VertexStrategyCheck {
+  int vertex = -1;  // index into the embedded front
+  Objective optimized = Objective::e_energy;
+  bool prism_feasible = false;
+  double prism_value = 0.0;
+  std::vector<double> vertex_values, strategy_values;  // the front's objective order
+  bool agree = false;
+};
+
+VertexStrategyCheck compare_vertex_strategy(const ParetoFront& front, int vertex,
+                                            const PrismQueryResult& prism, Objective optimized);
 
 std::string query_text(const Query& query);
 

@@ -3,6 +3,7 @@
 #include "driver/prism_solver.h"
 
 #include <cctype>
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -30,12 +31,14 @@ std::string path_in(const std::string& dir, const char* name) {
 }
 
 PrismQueryResult run_query(const TriangularMdp& mdp, const Query& query,
-                           const PrismOptions& options, const std::string& out_dir, bool lp) {
+                           const PrismOptions& options, const std::string& out_dir, bool lp,
+                           const std::string& run_name) {
   PrismQueryResult result;
   result.property = multi_query_property(query);
   result.method = lp ? "lp" : "value iteration";
   PrismInstallation prism = locate(PrismProgram::prism, options, out_dir);
-  result.run_dir = prepare_run_directory(out_dir, query_run_name(lp ? "lp" : "vi", query));
+  result.run_dir = prepare_run_directory(
+      out_dir, run_name.empty() ? query_run_name(lp ? "lp" : "vi", query) : run_name);
   exporters::write_prism_model(mdp, path_in(result.run_dir, "model.prism"),
                                exporters::PrismModelType::mdp);
   std::vector<std::string> args = {"model.prism", "-pf", result.property};
@@ -110,13 +113,30 @@ PrismParetoResult prism_games_pareto(const TriangularMdp& mdp,
 }
 
 PrismQueryResult prism_lp_schedule(const TriangularMdp& mdp, const Query& query,
-                                   const PrismOptions& options, const std::string& out_dir) {
-  return run_query(mdp, query, options, out_dir, true);
+                                   const PrismOptions& options, const std::string& out_dir,
+                                   const std::string& run_name) {
+  return run_query(mdp, query, options, out_dir, true, run_name);
 }
 
 PrismQueryResult prism_query_value(const TriangularMdp& mdp, const Query& query,
-                                   const PrismOptions& options, const std::string& out_dir) {
-  return run_query(mdp, query, options, out_dir, false);
+                                   const PrismOptions& options, const std::string& out_dir,
+                                   const std::string& run_name) {
+  return run_query(mdp, query, options, out_dir, false, run_name);
+}
+
+Query point_query(const std::vector<Objective>& objectives, const ObjectiveValues& point,
+                  Objective optimize) {
+  Query q;
+  q.optimize = optimize;
+  q.maximize = is_maximized(optimize);
+  for (Objective o : objectives) {
+    if (o == optimize) continue;
+    const double v = point.get(o);
+    const double slack = 1e-9 * std::max(1.0, std::abs(v));
+    q.constraints.push_back(is_maximized(o) ? Constraint{o, Relation::at_least, v - slack}
+                                            : Constraint{o, Relation::at_most, v + slack});
+  }
+  return q;
 }
 
 std::string query_run_name(const std::string& prefix, const Query& query) {

@@ -60,12 +60,21 @@ struct PrismQueryResult {
 };
 
 // `-s -lp -exportadv adversary.tra -exportstates states.sta` on multi_query_property(query).
+// `run_name` names the run directory (default: query_run_name("lp", query)).
 PrismQueryResult prism_lp_schedule(const TriangularMdp& mdp, const Query& query,
-                                   const PrismOptions& options, const std::string& out_dir);
+                                   const PrismOptions& options, const std::string& out_dir,
+                                   const std::string& run_name = "");
 
 // The query with PRISM's default engine and method; no strategy.
 PrismQueryResult prism_query_value(const TriangularMdp& mdp, const Query& query,
-                                   const PrismOptions& options, const std::string& out_dir);
+                                   const PrismOptions& options, const std::string& out_dir,
+                                   const std::string& run_name = "");
+
+// The query whose answer is the point `point` of a front: optimize `optimize` (in its own sense)
+// with every other objective constrained at the point's value, relaxed by 1e-9 (relative, at
+// least absolute) so that rounding cannot make the boundary point infeasible for PRISM's LP.
+Query point_query(const std::vector<Objective>& objectives, const ObjectiveValues& point,
+                  Objective optimize);
 
 // A deterministic run name for a query, e.g. "lp-min-E_energy-P_targ_ge_0.99-P_coll_le_0.01".
 std::string query_run_name(const std::string& prefix, const Query& query);

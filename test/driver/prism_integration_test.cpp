@@ -157,6 +157,24 @@ TEST_F(PrismIntegration, LpStrategyAchievesPrismsValueOnOurMdp) {
   EXPECT_TRUE(cmp.agree);
 }
 
+// For every Pareto point, constrain the other objectives at its values: PRISM's LP strategy
+// reproduces the vertex on our MDP.
+TEST_F(PrismIntegration, LpStrategiesReproduceEveryVertex) {
+  REQUIRE_PROGRAM(PrismProgram::prism);
+  const TriangularMdp& mdp = tiny_mdp();
+  ParetoFront front = compute_pareto_front(mdp, objectives_);
+  ASSERT_FALSE(front.vertices.empty());
+  for (std::size_t k = 0; k < front.vertices.size(); ++k) {
+    Query q = point_query(objectives_, front.vertices[k].values, Objective::e_energy);
+    PrismQueryResult lp =
+        prism_lp_schedule(mdp, q, options_, out_.string(), "lp-vertex-" + std::to_string(k + 1));
+    VertexStrategyCheck c = compare_vertex_strategy(front, static_cast<int>(k), lp,
+                                                    Objective::e_energy);
+    EXPECT_TRUE(c.agree) << "vertex " << k + 1 << ": PRISM " << lp.prism_value << ", log "
+                         << lp.log_path;
+  }
+}
+
 TEST_F(PrismIntegration, ValueIterationAgreesWithLp) {
   REQUIRE_PROGRAM(PrismProgram::prism);
   const TriangularMdp& mdp = tiny_mdp();

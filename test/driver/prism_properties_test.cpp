@@ -42,6 +42,26 @@ TEST(PrismProperties, MaximizeAndFeasibility) {
   EXPECT_THROW(multi_query_property(Query{}), InputError);
 }
 
+TEST(PrismProperties, PointQueryConstrainsTheOtherObjectivesAtThePoint) {
+  ObjectiveValues v;
+  v.p_targ = 0.9915;
+  v.p_coll = 0.0;
+  v.energy_j = 1009.9936875;
+  Query q = point_query({Objective::p_targ, Objective::p_coll, Objective::e_energy}, v,
+                        Objective::e_energy);
+  ASSERT_TRUE(q.optimize.has_value());
+  EXPECT_EQ(*q.optimize, Objective::e_energy);
+  EXPECT_FALSE(q.maximize);
+  ASSERT_EQ(q.constraints.size(), 2u);
+  EXPECT_EQ(q.constraints[0].relation, Relation::at_least);
+  EXPECT_DOUBLE_EQ(q.constraints[0].bound, 0.9915 - 1e-9);
+  EXPECT_EQ(q.constraints[1].relation, Relation::at_most);
+  EXPECT_DOUBLE_EQ(q.constraints[1].bound, 1e-9);
+  Query t = point_query({Objective::p_targ, Objective::e_energy}, v, Objective::p_targ);
+  EXPECT_TRUE(t.maximize);
+  EXPECT_DOUBLE_EQ(t.constraints[0].bound, 1009.9936875 * (1 + 1e-9));
+}
+
 TEST(PrismProperties, ParetoCurve) {
   EXPECT_EQ(pareto_curve_property(Objective::e_energy, Objective::p_targ),
             "multi(R{\"energy\"}min=? [ C ], R{\"targ_r\"}max=? [ C ])");
