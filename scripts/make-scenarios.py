@@ -1,11 +1,12 @@
 #!/usr/bin/env python3
 """Writes the six case-study scenarios of scenarios/ from a compact geometric description.
 
-Each route is a polyline from the start position to the centre of the target; its corners are
-rounded with circular fillets and the waypoints are spaced evenly by arc length along the rounded
-curve (the last one is the route's end, inside the target). The script also reports, for every
-route, the smallest distance of the rounded curve to the obstacles and the workspace bounds, so
-the clearance each route keeps is visible when the geometry changes.
+Each route is a polyline of straight legs from the start to a point inside the target; the
+waypoints are spaced as evenly as the legs allow, every leg end being one. Close passes are built
+from the route: gates whose pinch lies half-way between two waypoints, and chords that cut a
+block's corner (a single law each), because a robot waiting for its trigger dithers around its
+waypoint and so waypoints must keep away from obstacles. The script reports, for every route,
+the smallest clearance of its waypoints and of the chords between them.
 
 Usage: scripts/make-scenarios.py [--check] [OUT_DIR]   (default OUT_DIR: the scenarios/ folder)
   --check   print the clearance report only, write nothing
