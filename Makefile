@@ -30,12 +30,13 @@ build: $(TRADEOFF)
 demo: $(TRADEOFF)
 	$(TRADEOFF) run scenarios/tiny.yaml -o $(OUT)/tiny --force
 
-test: $(BUILD)/build.ninja
+# After the executable, so that `make -j demo test` never runs two builds in one tree at once.
+test: $(TRADEOFF)
 	cmake --build $(BUILD)
 	cd $(BUILD) && ctest --output-on-failure
 
 paper: $(PAPER_REPORTS) $(COMPARE)
-	@echo "paper: $(words $(PAPER_REPORTS)) of $(words $(PAPER_SCENARIOS)) scenarios in $(OUT)/ ($(PAPER_PRESENT))"
+	@echo "paper: $(words $(PAPER_REPORTS)) of $(words $(PAPER_SCENARIOS)) scenarios in $(OUT)/ ($(strip $(PAPER_PRESENT)))"
 
 $(OUT)/%/report.md: scenarios/%.yaml $(TRADEOFF)
 	$(TRADEOFF) run $< -o $(OUT)/$* --force -q $(RUN_OPTIONS)
