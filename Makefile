@@ -8,7 +8,8 @@ OUT ?= out
 # Extra options for every `tradeoff run` of `make paper`, e.g. RUN_OPTIONS="--runs 2000".
 RUN_OPTIONS ?=
 
-PAPER_SCENARIOS := unicycle-open unicycle-narrow unicycle-winding rover-room hardware-ipc hardware-ipc2
+PAPER_SCENARIOS := unicycle-open unicycle-narrow unicycle-winding $(if $(wildcard scenarios/rover-room.yaml),rover-room,rover) \
+  hardware-ipc hardware-ipc2
 # Only the scenarios that exist in scenarios/.
 PAPER_PRESENT := $(foreach s,$(PAPER_SCENARIOS),$(if $(wildcard scenarios/$(s).yaml),$(s)))
 PAPER_REPORTS := $(foreach s,$(PAPER_PRESENT),$(OUT)/$(s)/report.md)
