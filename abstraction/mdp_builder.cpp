@@ -246,10 +246,8 @@ std::size_t estimate_build_memory_bytes(const Scenario& sc, std::uint64_t partic
   return static_cast<std::size_t>(threads) * per_particle * particles + states * 400;
 }
 
-TriangularMdp build_mdp(const Scenario& sc, const BuildOptions& options, BuildStats* stats) {
-  const auto start = std::chrono::steady_clock::now();
+void check_build_memory(const Scenario& sc, const BuildOptions& options) {
   const std::uint64_t N = options.particles > 0 ? options.particles : sc.particles;
-  const std::uint64_t seed = options.seed_set ? options.seed : sc.seed;
   const unsigned threads = std::max(1u, options.threads);
   if (N > 0xffffffffull)
     throw InputError(sc.source_path, 0, "particles", "expected at most 4294967295 particles");
@@ -260,6 +258,14 @@ TriangularMdp build_mdp(const Scenario& sc, const BuildOptions& options, BuildSt
                      std::to_string(N) + " particles need about " + std::to_string(need >> 20) +
                          " MiB, above the memory cap of " + std::to_string(cap >> 20) +
                          " MiB; expected fewer particles or a larger --max-memory");
+}
+
+TriangularMdp build_mdp(const Scenario& sc, const BuildOptions& options, BuildStats* stats) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::uint64_t N = options.particles > 0 ? options.particles : sc.particles;
+  const std::uint64_t seed = options.seed_set ? options.seed : sc.seed;
+  const unsigned threads = std::max(1u, options.threads);
+  check_build_memory(sc, options);
 
   const SimulationSetup setup(sc);
   const int n = sc.waypoint_count();

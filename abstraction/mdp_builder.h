@@ -33,6 +33,10 @@ std::size_t default_memory_cap_bytes();
 std::size_t estimate_build_memory_bytes(const Scenario& scenario, std::uint64_t particles,
                                         unsigned threads);
 
+// Throws InputError when build_mdp(scenario, options) would need more memory than the cap, so
+// that commands can refuse before they create any output file.
+void check_build_memory(const Scenario& scenario, const BuildOptions& options);
+
 // Throws InputError when the memory estimate exceeds the cap or a law is unreachable.
 TriangularMdp build_mdp(const Scenario& scenario, const BuildOptions& options,
                         BuildStats* stats = nullptr);

@@ -117,7 +117,7 @@ TriangularMdp read_mdp_json(std::istream& in, const std::string& source) {
   ordered_json root;
   try {
     root = ordered_json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for 1e999
     // nlohmann reports a byte offset; turn it into a line for the user.
     throw InputError(source, 0, "", std::string("not valid JSON: ") + e.what());
   }

@@ -29,6 +29,7 @@ int run_abstract(const std::vector<std::string>& args) {
   ab.seed_set = vm.count("seed") > 0;
 
   const Scenario sc = load_scenario(scenario_path);
+  check_abstraction_memory(sc, ab);
   prepare_output_directory(out_dir, sc, ab.force);
   BuildStats stats;
   const TriangularMdp mdp = abstract_scenario(sc, ab, &stats);

@@ -62,6 +62,7 @@ int run_export(const std::vector<std::string>& args) {
   std::error_code ec;
   if (ends_with(input, ".yaml") || ends_with(input, ".yml")) {
     const Scenario sc = load_scenario(input);
+    check_abstraction_memory(sc, ab);
     prepare_output_directory(out_dir, sc, ab.force);
     BuildStats stats;
     mdp = abstract_scenario(sc, ab, &stats);

@@ -84,6 +84,7 @@ int run_pareto(const std::vector<std::string>& args) {
   } else if (has_extension(input, {".yaml", ".yml"})) {
     if (out_dir.empty()) throw InputError("command line", 0, "-o", "a scenario needs -o OUT for the results");
     scenario = load_scenario(input);
+    check_abstraction_memory(*scenario, ab);
     prepare_output_directory(out_dir, *scenario, ab.force);
     BuildStats stats;
     mdp = abstract_scenario(*scenario, ab, &stats);

@@ -79,6 +79,7 @@ int run_run(const std::vector<std::string>& args) {
 
   const auto start = std::chrono::steady_clock::now();
   const Scenario sc = load_scenario(scenario_path);
+  check_abstraction_memory(sc, ab);
   prepare_output_directory(out_dir, sc, ab.force);
   const fs::path out(out_dir);
   write_file_atomically((out / "scenario.yaml").string(), read_bytes(scenario_path));

@@ -37,7 +37,8 @@ void prepare_output_directory(const std::string& out_dir, const Scenario& sc, bo
   write_file_atomically(stamp.string(), sc.source_hash + "\n");
 }
 
-TriangularMdp abstract_scenario(const Scenario& sc, const AbstractionOptions& ab, BuildStats* stats) {
+namespace {
+BuildOptions build_options(const AbstractionOptions& ab) {
   BuildOptions opt;
   opt.particles = ab.particles;
   opt.seed = ab.seed;
@@ -45,7 +46,16 @@ TriangularMdp abstract_scenario(const Scenario& sc, const AbstractionOptions& ab
   opt.threads = resolve_threads(ab.threads);
   opt.show_progress = !ab.quiet;
   opt.max_memory_bytes = static_cast<std::size_t>(ab.max_memory_mb * 1024.0 * 1024.0);
-  return build_mdp(sc, opt, stats);
+  return opt;
+}
+}  // namespace
+
+void check_abstraction_memory(const Scenario& sc, const AbstractionOptions& ab) {
+  check_build_memory(sc, build_options(ab));
+}
+
+TriangularMdp abstract_scenario(const Scenario& sc, const AbstractionOptions& ab, BuildStats* stats) {
+  return build_mdp(sc, build_options(ab), stats);
 }
 
 void write_all_exports(const TriangularMdp& mdp, const Scenario& sc, const std::string& out_dir) {

@@ -30,6 +30,9 @@ void add_abstraction_options(po::options_description& opts, AbstractionOptions& 
 void prepare_output_directory(const std::string& out_dir, const Scenario& sc, bool force);
 
 TriangularMdp abstract_scenario(const Scenario& sc, const AbstractionOptions& ab, BuildStats* stats);
+// Refuses (InputError) what abstract_scenario would refuse for memory; call it before
+// prepare_output_directory so that a refused run leaves no file behind.
+void check_abstraction_memory(const Scenario& sc, const AbstractionOptions& ab);
 
 // Every model format of exporters/ into OUT (model.prism, model.props, games, explicit, dot).
 void write_all_exports(const TriangularMdp& mdp, const Scenario& sc, const std::string& out_dir);

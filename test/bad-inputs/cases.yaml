@@ -1,0 +1,308 @@
+# Bad-input corpus: one folder per case (inputs), run by test/reliability/bad_inputs_test.cpp.
+# args: the command line; {case} is a scratch copy of the case folder, {out} a fresh output
+# directory. exit: the expected exit code. stderr: substrings the message must contain (file,
+# line or field, what was expected). parser cases feed `file` to one PRISM file parser.
+- name: yaml-unclosed-bracket
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [scenario.yaml, YAML syntax error]
+- name: yaml-bad-indentation
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [scenario.yaml, YAML]
+- name: yaml-top-level-list
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [scenario.yaml, ':1:', expected a scenario]
+- name: yaml-empty-file
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [scenario.yaml, expected a scenario]
+- name: yaml-wrong-type-dt
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [scenario.yaml, ':4:', field 'dt_s', expected a number]
+- name: yaml-wrong-type-sensors
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [scenario.yaml, ':8:', sensors.odometry, expected a mapping]
+- name: yaml-missing-model
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [scenario.yaml, field 'model', missing (required)]
+- name: yaml-missing-target
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [scenario.yaml, workspace.target, missing (required)]
+- name: yaml-missing-boot-energy
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [scenario.yaml, localization_module.boot_energy_j, missing (required)]
+- name: yaml-unknown-top-key
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [scenario.yaml, ':30:', field 'colour', unknown key; expected one of]
+- name: yaml-unknown-nested-key
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [scenario.yaml, ':6:', process_noise.sigma_W, 'unknown key; expected one of: sigma_w']
+- name: yaml-unknown-model
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [scenario.yaml, ':3:', field 'model', 'expected one of unicycle, linear2d, rover']
+- name: yaml-negative-dt
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [scenario.yaml, ':4:', field 'dt_s', expected a positive number]
+- name: yaml-nan
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [scenario.yaml, ':6:', process_noise.sigma_w, expected a finite number]
+- name: yaml-infinity
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [scenario.yaml, ':27:', power.base_w, expected a finite number]
+- name: yaml-number-overflow
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [scenario.yaml, ':14:', controller.eps_var, expected a number]
+- name: yaml-dt-above-sensor-period
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [scenario.yaml, ':4:', field 'dt_s', smaller than the odometry sensor period]
+- name: yaml-zero-rate
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [scenario.yaml, ':8:', sensors.odometry.rate_hz, expected a positive number]
+- name: yaml-bounds-inverted
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [scenario.yaml, ':18:', workspace.bounds.x_max_m, expected x_max_m > x_min_m]
+- name: yaml-workspace-huge
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [scenario.yaml, ':18:', workspace.bounds, at most 10^6 m^2]
+- name: yaml-polygon-degenerate
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [scenario.yaml, ':22:', workspace.target, degenerate polygon (zero area)]
+- name: yaml-polygon-self-intersecting
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [scenario.yaml, ':21:', 'workspace.obstacles[0].polygon', self-intersecting polygon; expected a simple polygon]
+- name: yaml-polygon-two-points
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [scenario.yaml, ':21:', 'workspace.obstacles[0].polygon', at least 3 vertices]
+- name: yaml-point-three-coordinates
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [scenario.yaml, ':25:', 'trajectory.waypoints[0]', 'expected a point [x_m, y_m]']
+- name: yaml-empty-waypoints
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [scenario.yaml, ':25:', trajectory.waypoints, expected a non-empty list of waypoints]
+- name: yaml-waypoint-in-obstacle
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [scenario.yaml, ':25:', 'trajectory.waypoints[1]', waypoint collides]
+- name: yaml-target-misses-last-waypoint
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [scenario.yaml, ':22:', workspace.target, contain the last waypoint]
+- name: yaml-initial-state-short
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [scenario.yaml, ':24:', trajectory.initial_state, expected the full state]
+- name: yaml-huge-particles
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [scenario.yaml, ':28:', abstraction.particles, expected at most 4294967295]
+- name: yaml-zero-particles
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [scenario.yaml, ':28:', abstraction.particles, expected a positive integer]
+- name: yaml-fractional-particles
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [scenario.yaml, ':28:', abstraction.particles, 'expected a positive integer, got ''20.5''']
+- name: yaml-negative-seed
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [scenario.yaml, ':28:', abstraction.seed, expected a non-negative integer]
+- name: yaml-objective-unknown
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [scenario.yaml, ':29:', 'objectives[1]', 'expected one of P_targ, P_coll, E_energy']
+- name: yaml-objective-duplicate
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [scenario.yaml, ':29:', 'objectives[1]', duplicate objective P_targ]
+- name: yaml-objective-single
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [scenario.yaml, ':29:', field 'objectives', expected 2 to 4 objectives]
+- name: yaml-rover-block-wrong-model
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [scenario.yaml, ':30:', field 'rover', 'only allowed with model: rover']
+- name: cli-particles-over-memory-cap
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q, --particles, '4000000000', --max-memory, '64']
+  exit: 2
+  stderr: [field 'particles', 4000000000 particles need about, 'MiB, above the memory cap of 64 MiB', --max-memory]
+- name: cli-unknown-command
+  args: [abstrct, '{out}']
+  exit: 2
+  stderr: [unknown command 'abstrct']
+- name: cli-missing-output
+  args: [abstract, '{case}/scenario.yaml', -q]
+  exit: 2
+  stderr: [-o]
+- name: cli-unknown-option
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', --colour]
+  exit: 2
+  stderr: [colour]
+- name: cli-particles-not-a-number
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', --particles, many]
+  exit: 2
+  stderr: [particles, many]
+- name: cli-missing-scenario-file
+  args: [abstract, '{case}/nothing.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [nothing.yaml]
+- name: cli-pareto-one-objective
+  args: [pareto, '{case}/mdp.json', -o, '{out}', -q, --objectives, P_targ]
+  exit: 2
+  stderr: [objectives, 2 to 4]
+- name: cli-pareto-unknown-objective
+  args: [pareto, '{case}/mdp.json', -o, '{out}', -q, --objectives, 'P_targ,P_boom']
+  exit: 2
+  stderr: [objectives, P_boom]
+- name: mdp-json-syntax
+  args: [pareto, '{case}/mdp.json', -o, '{out}', -q]
+  exit: 2
+  stderr: [mdp.json, not valid JSON]
+- name: mdp-json-wrong-format
+  args: [pareto, '{case}/mdp.json', -o, '{out}', -q]
+  exit: 2
+  stderr: [mdp.json, field 'format', expected "tradeoff-mdp"]
+- name: mdp-json-missing-states
+  args: [pareto, '{case}/mdp.json', -o, '{out}', -q]
+  exit: 2
+  stderr: [mdp.json, states, missing]
+- name: mdp-json-wrong-type
+  args: [pareto, '{case}/mdp.json', -o, '{out}', -q]
+  exit: 2
+  stderr: [mdp.json, field 'waypoints', expected an integer]
+- name: mdp-json-unknown-target
+  args: [pareto, '{case}/mdp.json', -o, '{out}', -q]
+  exit: 2
+  stderr: [mdp.json, 'states[0].choices[0].transitions[0][0]', does not exist]
+- name: mdp-json-count-exceeds
+  args: [pareto, '{case}/mdp.json', -o, '{out}', -q]
+  exit: 2
+  stderr: [mdp.json, 'states[0].choices[0].transitions[0][1]', exceeds the particle count]
+- name: mdp-json-unknown-action
+  args: [pareto, '{case}/mdp.json', -o, '{out}', -q]
+  exit: 2
+  stderr: [mdp.json, 'states[0].choices[0].action', 'expected on, off, sbo, end or stay']
+- name: mdp-json-nonfinite-energy
+  args: [pareto, '{case}/mdp.json', -o, '{out}', -q]
+  exit: 2
+  stderr: [mdp.json, not valid JSON, 1e999]
+- name: explicit-bad-header
+  args: [pareto, '{case}/model.tra', -o, '{out}', -q]
+  exit: 2
+  stderr: ['model.tra:2:', expected the header]
+- name: explicit-row-not-summing
+  args: [pareto, '{case}/model.tra', -o, '{out}', -q]
+  exit: 2
+  stderr: ['model.tra:', sum]
+- name: explicit-unknown-target
+  args: [pareto, '{case}/model.tra', -o, '{out}', -q]
+  exit: 2
+  stderr: ['model.tra:3:', transition to unknown state 99999]
+- name: explicit-malformed-row
+  args: [pareto, '{case}/model.tra', -o, '{out}', -q]
+  exit: 2
+  stderr: ['model.tra:3:', 'expected "source choice target probability [action]"']
+- name: explicit-missing-lab
+  args: [pareto, '{case}/model.tra', -o, '{out}', -q]
+  exit: 2
+  stderr: [model.lab, cannot open]
+- name: explicit-lab-no-init
+  args: [pareto, '{case}/model.tra', -o, '{out}', -q]
+  exit: 2
+  stderr: ['model.lab:', init]
+- name: explicit-negative-reward
+  args: [pareto, '{case}/model.tra', -o, '{out}', -q]
+  exit: 2
+  stderr: ['model-duration.trew:', negative reward]
+- name: schedule-bad-header
+  args: [simulate, '{case}', --schedule, '{case}/schedule.csv', -R, '10', -q]
+  exit: 2
+  stderr: [schedule.csv, ':1:', field 'header', 'expected "i,j,on,off,sbo,end"']
+- name: schedule-not-a-number
+  args: [simulate, '{case}', --schedule, '{case}/schedule.csv', -R, '10', -q]
+  exit: 2
+  stderr: [schedule.csv, ':4:', field 'on', expected a number]
+- name: schedule-not-summing
+  args: [simulate, '{case}', --schedule, '{case}/schedule.csv', -R, '10', -q]
+  exit: 2
+  stderr: [schedule.csv, ':4:', probabilities sum to]
+- name: schedule-j-above-i
+  args: [simulate, '{case}', --schedule, '{case}/schedule.csv', -R, '10', -q]
+  exit: 2
+  stderr: [schedule.csv, ':4:', field 'j', expected j <= i]
+- name: schedule-duplicate-row
+  args: [simulate, '{case}', --schedule, '{case}/schedule.csv', -R, '10', -q]
+  exit: 2
+  stderr: [schedule.csv, ':4:', listed twice]
+- name: schedule-too-few-columns
+  args: [simulate, '{case}', --schedule, '{case}/schedule.csv', -R, '10', -q]
+  exit: 2
+  stderr: [schedule.csv, ':4:', expected 6 comma-separated values]
+- name: schedule-probability-out-of-range
+  args: [simulate, '{case}', --schedule, '{case}/schedule.csv', -R, '10', -q]
+  exit: 2
+  stderr: [schedule.csv, ':4:', 'expected a probability in [0, 1]']
+- name: schedule-wrong-waypoints
+  args: [simulate, '{case}', --schedule, '{case}/schedule.csv', -R, '10', -q]
+  exit: 2
+  stderr: [schedule.csv, field 'i', 'the schedule has 1 decision points, the MDP 5']
+- name: schedule-empty
+  args: [simulate, '{case}', --schedule, '{case}/schedule.csv', -R, '10', -q]
+  exit: 2
+  stderr: [schedule.csv, field 'header', empty file]
+- name: prism-adversary-bad-header
+  parser: adversary
+  file: adv.tra
+  stderr: [adv.tra, ':1']
+- name: prism-adversary-bad-probability
+  parser: adversary
+  file: adv.tra
+  stderr: [adv.tra, ':2']
+- name: prism-adversary-short-row
+  parser: adversary
+  file: adv.tra
+  stderr: [adv.tra, ':2']
+- name: prism-states-bad-header
+  parser: states
+  file: model.sta
+  stderr: [model.sta, ':2']
+- name: prism-states-bad-index
+  parser: states
+  file: model.sta
+  stderr: [model.sta, ':3']
+- name: prism-log-no-result
+  parser: log_result
+  file: out.log
+  stderr: [out.log, result]
+- name: prism-games-pareto-missing
+  parser: games_pareto
+  file: outg.log
+  stderr: [outg.log, Pareto]
+- name: prism-games-pareto-malformed
+  parser: games_pareto
+  file: outg.log
+  stderr: [outg.log, Pareto]

@@ -1,0 +1,130 @@
+// Atomic outputs of the built `tradeoff`: a run stopped by SIGINT or SIGTERM leaves the previous
+// outputs byte for byte and no temporary file; an output directory is reused only for the same
+// scenario (by OUT/scenario.hash) or with --force.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <fstream>
+#include <map>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "test/cli/cli_runner.h"
+#include "test/reliability/scratch_dir.h"
+
+namespace tradeoff {
+namespace {
+
+using testing::list_tree;
+using testing::run_cli;
+using testing::ScratchDir;
+using testing::slurp;
+
+const std::string kTiny = std::string(TRADEOFF_SOURCE_DIR) + "/scenarios/tiny.yaml";
+
+std::map<std::string, std::string> contents(const std::string& dir) {
+  std::map<std::string, std::string> files;
+  for (const std::string& name : list_tree(dir)) files[name] = slurp(dir + "/" + name);
+  return files;
+}
+
+ino_t inode(const std::string& path) {
+  struct stat st {};
+  return ::stat(path.c_str(), &st) == 0 ? st.st_ino : 0;
+}
+
+// Starts `tradeoff args...` with stdout and stderr to /dev/null; returns its pid.
+pid_t spawn(const std::vector<std::string>& args) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const int null = ::open("/dev/null", O_WRONLY);
+    ::dup2(null, 1);
+    ::dup2(null, 2);
+    std::vector<std::string> copy = args;
+    std::string bin = TRADEOFF_BINARY;
+    std::vector<char*> argv{bin.data()};
+    for (auto& a : copy) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    ::execv(bin.c_str(), argv.data());
+    ::_exit(127);
+  }
+  return pid;
+}
+
+// Waits for `pid`; a child still alive after `patience` polls is killed (a hang guard, so a
+// broken signal handler fails the test instead of blocking it), and reported as -1.
+int wait_exit(pid_t pid, int patience_polls = 6000) {
+  int status = 0;
+  for (int k = 0; k < patience_polls; ++k) {
+    if (::waitpid(pid, &status, WNOHANG) == pid)
+      return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ::kill(pid, SIGKILL);
+  ::waitpid(pid, &status, 0);
+  return -1;
+}
+
+class Interrupted : public ::testing::TestWithParam<int> {};
+
+TEST_P(Interrupted, LeavesThePreviousOutputsAndNoTemporaries) {
+  const int sig = GetParam();
+  ScratchDir scratch;
+  const std::string out = scratch / "out";
+  ASSERT_EQ(run_cli({"abstract", kTiny, "-o", out, "-N", "200", "-q"}, scratch.path()).exit_code, 0);
+  const auto before = contents(out);
+  ASSERT_TRUE(before.count("mdp.json"));
+  const ino_t stamp = inode(out + "/scenario.hash");
+
+  // A long build into the same directory: interrupted once it has re-stamped the directory,
+  // that is while it simulates particles, before it writes mdp.json.
+  const pid_t pid = spawn({"abstract", kTiny, "-o", out, "-N", "400000", "-j", "1"});
+  for (int k = 0; k < 60000 && inode(out + "/scenario.hash") == stamp; ++k)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  ASSERT_NE(inode(out + "/scenario.hash"), stamp) << "the run never started";
+  ASSERT_EQ(::kill(pid, sig), 0);
+  EXPECT_EQ(wait_exit(pid), 128 + sig) << "expected the run to die of the signal";
+
+  EXPECT_EQ(contents(out), before) << "previous outputs changed or temporaries left";
+}
+
+INSTANTIATE_TEST_SUITE_P(Signals, Interrupted, ::testing::Values(SIGINT, SIGTERM),
+                         [](const ::testing::TestParamInfo<int>& i) {
+                           return std::string(i.param == SIGINT ? "SIGINT" : "SIGTERM");
+                         });
+
+TEST(OutputDirectory, ReusedForTheSameScenarioOnly) {
+  ScratchDir scratch;
+  const std::string out = scratch / "out", other = scratch / "other.yaml";
+  ASSERT_EQ(run_cli({"abstract", kTiny, "-o", out, "-N", "100", "-q"}, scratch.path()).exit_code, 0);
+  const auto first = contents(out);
+
+  // The same scenario again: allowed without --force.
+  EXPECT_EQ(run_cli({"abstract", kTiny, "-o", out, "-N", "100", "-q"}, scratch.path()).exit_code, 0);
+  EXPECT_EQ(contents(out), first);
+
+  // Another scenario (one byte differs, so does its hash): refused, nothing touched.
+  {
+    std::ofstream(other) << slurp(kTiny) << "# another design\n";
+  }
+  const testing::CliResult refused =
+      run_cli({"abstract", other, "-o", out, "-N", "100", "-q"}, scratch.path());
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.err.find(out), std::string::npos) << refused.err;
+  EXPECT_NE(refused.err.find("another scenario"), std::string::npos) << refused.err;
+  EXPECT_NE(refused.err.find("--force"), std::string::npos) << refused.err;
+  EXPECT_EQ(contents(out), first);
+
+  // With --force: rewritten, stamped with the new hash.
+  EXPECT_EQ(run_cli({"abstract", other, "-o", out, "-N", "100", "-q", "--force"}, scratch.path()).exit_code, 0);
+  EXPECT_NE(slurp(out + "/scenario.hash"), first.at("scenario.hash"));
+  for (const std::string& name : list_tree(out))
+    EXPECT_EQ(name.find(".tmp."), std::string::npos) << name;
+}
+
+}  // namespace
+}  // namespace tradeoff
