@@ -60,3 +60,21 @@ models: $(TRADEOFF)
 	done
 models-check: models
 	git diff --exit-code -- prism-models && test -z "$$(git status --porcelain -- prism-models)"
+
+# libFuzzer targets of fuzz/ (clang): each runs FUZZ_SECONDS seconds from the seeds in
+# fuzz/corpus/<target>/; new inputs go to $(FUZZ_BUILD)/fuzz-corpus/, crashes to fuzz-artifacts/.
+FUZZ_SECONDS ?= 60
+FUZZ_BUILD ?= build-fuzz
+FUZZ_TARGETS := scenario_loader mdp_json explicit_reader prism_log prism_strategy
+.PHONY: fuzz
+fuzz:
+	CXX=clang++ cmake -S . -B $(FUZZ_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DTRADEOFF_FUZZ=ON -DTRADEOFF_BENCH=OFF > /dev/null
+	cmake --build $(FUZZ_BUILD) --target fuzz_all
+	@for t in $(FUZZ_TARGETS); do \
+	  echo "fuzz: $$t for $(FUZZ_SECONDS) s"; \
+	  mkdir -p $(FUZZ_BUILD)/fuzz-corpus/$$t $(FUZZ_BUILD)/fuzz-artifacts; \
+	  $(FUZZ_BUILD)/fuzz/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 \
+	    -artifact_prefix=$(FUZZ_BUILD)/fuzz-artifacts/$$t- \
+	    $(FUZZ_BUILD)/fuzz-corpus/$$t fuzz/corpus/$$t || exit 1; \
+	done
