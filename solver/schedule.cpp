@@ -4,6 +4,7 @@
 #include <fstream>
 #include <iomanip>
 #include <limits>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -181,6 +182,20 @@ Schedule read_schedule_csv(std::istream& in, const std::string& source_name) {
     rows.push_back(r);
   }
   if (n < 1) throw InputError(source_name, line_no, "rows", "expected rows for i = 0..n with n >= 1");
+  auto missing_row = [&](int i, int j) {
+    return InputError(source_name, 0, "rows",
+                      "no row for i=" + std::to_string(i) + ", j=" + std::to_string(j) +
+                          " (every 0 <= j <= i <= " + std::to_string(n) + " is needed)");
+  };
+  // Too few rows for the triangle up to n (one row "100000,..." would otherwise allocate n^2/2
+  // entries): name the first missing one without allocating.
+  if (rows.size() < static_cast<std::size_t>(n + 1) * (n + 2) / 2) {
+    std::set<std::pair<int, int>> have;
+    for (const Row& r : rows) have.emplace(r.i, r.j);
+    for (int i = 0; i <= n; ++i)
+      for (int j = 0; j <= i; ++j)
+        if (!have.count({i, j})) throw missing_row(i, j);
+  }
   Schedule s(n);
   std::vector<char> seen(static_cast<std::size_t>(n + 1) * (n + 2) / 2, 0);
   for (const Row& r : rows) {
@@ -191,10 +206,7 @@ Schedule read_schedule_csv(std::istream& in, const std::string& source_name) {
   }
   for (int i = 0; i <= n; ++i)
     for (int j = 0; j <= i; ++j)
-      if (!seen[static_cast<std::size_t>(i) * (i + 1) / 2 + j])
-        throw InputError(source_name, 0, "rows",
-                         "no row for i=" + std::to_string(i) + ", j=" + std::to_string(j) +
-                             " (every 0 <= j <= i <= " + std::to_string(n) + " is needed)");
+      if (!seen[static_cast<std::size_t>(i) * (i + 1) / 2 + j]) throw missing_row(i, j);
   return s;
 }
 

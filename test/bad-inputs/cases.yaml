@@ -274,6 +274,10 @@
   args: [simulate, '{case}', --schedule, '{case}/schedule.csv', -R, '10', -q]
   exit: 2
   stderr: [schedule.csv, field 'header', empty file]
+- name: schedule-huge-index
+  args: [simulate, '{case}', --schedule, '{case}/schedule.csv', -R, '10', -q]
+  exit: 2
+  stderr: [schedule.csv, field 'rows', 'no row for i=0, j=0', every 0 <= j <= i <= 100000 is needed]
 - name: prism-adversary-bad-header
   parser: adversary
   file: adv.tra
