@@ -132,9 +132,11 @@ TraResult read_tra(LineReader& r) {
   TraResult res;
   res.header = read_header(r, "transitions");
   const std::uint64_t n = res.header.states;
-  res.states.resize(n);
-  res.lines.resize(n);
-  res.names.resize(n);
+  // States are added as their rows come (sorted, none skipped), so that a header declaring
+  // 10^8 states in a two-line file does not allocate them.
+  auto deadlock = [&](std::uint64_t s) {
+    r.fail(res.header.line, "state " + std::to_string(s) + " has no transition (a deadlock)");
+  };
   std::uint64_t rows = 0, choices = 0;
   long long prev_src = -1, prev_choice = -1;
   int choice_first_line = 0;
@@ -175,6 +177,12 @@ TraResult read_tra(LineReader& r) {
                               std::to_string(src) + " choice " + std::to_string(ch) + " after state " +
                               std::to_string(prev_src) + " choice " + std::to_string(prev_choice) + ")");
       close_choice(last_row_line);
+      if (src > res.states.size()) deadlock(res.states.size());
+      if (src == res.states.size()) {
+        res.states.emplace_back();
+        res.lines.emplace_back();
+        res.names.emplace_back();
+      }
       res.states[src].choices.emplace_back();
       res.lines[src].emplace_back();
       res.names[src].push_back(action);
@@ -206,9 +214,7 @@ TraResult read_tra(LineReader& r) {
   if (choices != res.header.choices)
     r.fail(res.header.line, "the header declares " + std::to_string(res.header.choices) +
                                 " choices, the file has " + std::to_string(choices));
-  for (std::uint64_t s = 0; s < n; ++s)
-    if (res.states[s].choices.empty())
-      r.fail(res.header.line, "state " + std::to_string(s) + " has no transition (a deadlock)");
+  if (res.states.size() < n) deadlock(res.states.size());
   return res;
 }
 

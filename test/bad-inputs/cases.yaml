@@ -238,6 +238,10 @@
   args: [pareto, '{case}/model.tra', -o, '{out}', -q]
   exit: 2
   stderr: ['model-duration.trew:', negative reward]
+- name: explicit-huge-state-count
+  args: [pareto, '{case}/model.tra', -o, '{out}', -q]
+  exit: 2
+  stderr: ['model.tra:2:', state 1 has no transition (a deadlock)]
 - name: schedule-bad-header
   args: [simulate, '{case}', --schedule, '{case}/schedule.csv', -R, '10', -q]
   exit: 2
