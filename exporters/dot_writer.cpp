@@ -16,14 +16,18 @@ std::string node_id(const TriangularMdp& mdp, StateId s) {
     case StateKind::free: return "free";
     case StateKind::decision: break;
   }
-  return "s" + std::to_string(s);
+  // Appended rather than "s" + ...: GCC 12 -O3 gives a false -Wrestrict on const char* + string&&.
+  std::string id = "s";
+  id += std::to_string(s);
+  return id;
 }
 
 std::string node_label(const TriangularMdp& mdp, StateId s) {
   const MdpState& st = mdp.state(s);
-  if (st.kind != StateKind::decision) return "\"" + node_id(mdp, s) + "\"";
-  if (!mdp.is_triangular()) return "\"" + std::to_string(s) + "\"";
-  return "<s<SUB>" + std::to_string(st.i) + "</SUB><SUP>" + std::to_string(st.j) + "</SUP>>";
+  std::string label = st.kind != StateKind::decision || !mdp.is_triangular() ? "\"" : "<s<SUB>";
+  if (st.kind != StateKind::decision) return label + node_id(mdp, s) + "\"";
+  if (!mdp.is_triangular()) return label + std::to_string(s) + "\"";
+  return label + std::to_string(st.i) + "</SUB><SUP>" + std::to_string(st.j) + "</SUP>>";
 }
 
 const char* edge_style(Action a) {
