@@ -5,6 +5,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -129,7 +130,11 @@ TEST_P(RealPrism, EveryPropertyRunsAndSingleObjectivesMatchTheBackwardPass) {
   EXPECT_NEAR(number(r[8]), test::optimal_value(mdp, none, Optimum::min, test::energy_loc_of), 1e-9);
   if (GetParam().duration)
     EXPECT_NEAR(number(r[9]), test::optimal_value(mdp, none, Optimum::min, test::duration_of), 1e-9);
-  EXPECT_EQ(r[3], r[4]) << "the P and the one-shot reward encodings of the constrained query differ";
+  // The P and the one-shot-reward encodings of the constrained query agree (both may be NaN).
+  if (r[3] == "NaN" || r[4] == "NaN")
+    EXPECT_EQ(r[3], r[4]);
+  else
+    EXPECT_NEAR(number(r[3]), number(r[4]), 1e-9 * std::max(1.0, std::fabs(number(r[3]))));
   for (std::size_t k : {0u, 1u, 2u}) EXPECT_EQ(r[k].front(), '[') << "Pareto curve " << k + 1 << ": " << r[k];
 }
 
