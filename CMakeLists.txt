@@ -19,6 +19,11 @@ add_compile_options(-Wall -Wextra)
 if(TRADEOFF_WERROR)
   add_compile_options(-Werror)
 endif()
+# GCC 12 at -O2/-O3 reports a false -Wrestrict inside libstdc++ for `"literal" + std::string`
+# (GCC bug 105329); it is not a defect of this code.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
 if(TRADEOFF_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
