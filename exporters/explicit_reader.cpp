@@ -134,8 +134,8 @@ TraResult read_tra(LineReader& r) {
   const std::uint64_t n = res.header.states;
   // States are added as their rows come (sorted, none skipped), so that a header declaring
   // 10^8 states in a two-line file does not allocate them.
-  auto deadlock = [&](std::uint64_t s) {
-    r.fail(res.header.line, "state " + std::to_string(s) + " has no transition (a deadlock)");
+  auto deadlock = [&](std::uint64_t s, int line, const std::string& why) {
+    r.fail(line, "state " + std::to_string(s) + " has no transition (a deadlock)" + why);
   };
   std::uint64_t rows = 0, choices = 0;
   long long prev_src = -1, prev_choice = -1;
@@ -177,7 +177,9 @@ TraResult read_tra(LineReader& r) {
                               std::to_string(src) + " choice " + std::to_string(ch) + " after state " +
                               std::to_string(prev_src) + " choice " + std::to_string(prev_choice) + ")");
       close_choice(last_row_line);
-      if (src > res.states.size()) deadlock(res.states.size());
+      if (src > res.states.size())
+        deadlock(res.states.size(), l->number,
+                 ": the rows go from state " + std::to_string(prev_src) + " to state " + std::to_string(src));
       if (src == res.states.size()) {
         res.states.emplace_back();
         res.lines.emplace_back();
@@ -214,7 +216,7 @@ TraResult read_tra(LineReader& r) {
   if (choices != res.header.choices)
     r.fail(res.header.line, "the header declares " + std::to_string(res.header.choices) +
                                 " choices, the file has " + std::to_string(choices));
-  if (res.states.size() < n) deadlock(res.states.size());
+  if (res.states.size() < n) deadlock(res.states.size(), res.header.line, "");
   return res;
 }
 

@@ -98,8 +98,10 @@ TEST(ExplicitReader, RejectsCyclesWithTheLineClosingThem) {
 }
 
 TEST(ExplicitReader, RejectsMalformedFilesClearly) {
-  EXPECT_THAT(error_of("# Transitions (MDP)\n3 3 3\n0 0 1 1 on\n2 0 2 1 stay\n1 0 1 1 stay\n"),
+  EXPECT_THAT(error_of("# Transitions (MDP)\n3 3 3\n0 0 1 1 on\n1 0 1 1 stay\n0 1 2 1 off\n2 0 2 1 stay\n"),
               HasSubstr("bad.tra:5: rows must be sorted"));
+  EXPECT_THAT(error_of("# Transitions (MDP)\n3 3 3\n0 0 1 1 on\n2 0 2 1 stay\n1 0 1 1 stay\n"),
+              HasSubstr("bad.tra:4: state 1 has no transition (a deadlock): the rows go from state 0 to state 2"));
   EXPECT_THAT(error_of("# Transitions (MDP)\n3 3 5\n0 0 1 1 on\n1 0 1 1 stay\n2 0 2 1 stay\n"),
               HasSubstr("bad.tra:2: the header declares 5 transitions, the file has 3"));
   EXPECT_THAT(error_of("# Transitions (MDP)\n3 3 3\n0 0 1 x on\n1 0 1 1 stay\n2 0 2 1 stay\n"),
