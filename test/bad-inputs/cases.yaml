@@ -285,32 +285,32 @@
 - name: prism-adversary-bad-header
   parser: adversary
   file: adv.tra
-  stderr: [adv.tra, ':1']
+  stderr: [adv.tra, ':1:', field 'header', expected 'states transitions']
 - name: prism-adversary-bad-probability
   parser: adversary
   file: adv.tra
-  stderr: [adv.tra, ':2']
+  stderr: [adv.tra, ':2:', field 'probability', 'expected a probability in [0, 1]']
 - name: prism-adversary-short-row
   parser: adversary
   file: adv.tra
-  stderr: [adv.tra, ':2']
+  stderr: [adv.tra, ':2:', field 'transition', 'expected ''source target probability [action]''']
 - name: prism-states-bad-header
   parser: states
   file: model.sta
-  stderr: [model.sta, ':2']
+  stderr: [model.sta, ':2:', field 'header', 'expected ''(variable,...)''']
 - name: prism-states-bad-index
   parser: states
   file: model.sta
-  stderr: [model.sta, ':3']
+  stderr: [model.sta, ':3:', field 'state', expected a state index]
 - name: prism-log-no-result
   parser: log_result
   file: out.log
-  stderr: [out.log, result]
+  stderr: [out.log, field 'Result', 'no ''Result:'' line']
 - name: prism-games-pareto-missing
   parser: games_pareto
   file: outg.log
-  stderr: [outg.log, Pareto]
+  stderr: [outg.log, field 'Pareto set', 'no ''Resulting Pareto set:'' block']
 - name: prism-games-pareto-malformed
   parser: games_pareto
   file: outg.log
-  stderr: [outg.log, Pareto]
+  stderr: [outg.log, ':60:', field 'Pareto set', 'expected ''[''']
