@@ -4,7 +4,9 @@
 #   gnuplot -e "datadir='DIR'; runs='FILE'; out='FILE.svg'; fmt='svg'; title='...'; \
 #               xmin=0; xmax=10; ymin=0; ymax=10" workspace.gp
 # DIR holds obstacles.dat, target.dat, waypoints.dat (x y per line, blocks separated by blank lines).
-if (fmt eq 'png') { set terminal pngcairo size 900,900 font ',11' } else { set terminal svg size 900,900 font 'sans,11' }
+# Canvas shaped like the workspace, plus room for the title and the key.
+height = int(900.0 * (ymax - ymin) / (xmax - xmin)) + 160
+if (fmt eq 'png') { set terminal pngcairo size 900,height font ',11' } else { set terminal svg size 900,height font 'sans,11' }
 set output out
 set title title noenhanced
 set size ratio -1
