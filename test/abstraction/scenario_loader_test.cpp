@@ -54,7 +54,9 @@ TEST_P(ScenarioLoaderBadInput, NamesFileLineFieldAndExpectation) {
     EXPECT_NE(msg.find("bad.yaml"), std::string::npos) << msg;
     EXPECT_NE(msg.find(c.field), std::string::npos) << msg;
     EXPECT_NE(msg.find(c.problem), std::string::npos) << msg;
-    if (c.line > 0) EXPECT_EQ(e.line(), c.line) << msg;
+    if (c.line > 0) {
+      EXPECT_EQ(e.line(), c.line) << msg;
+    }
   }
 }
 

@@ -25,7 +25,9 @@ TEST(TriangularMdp, IndexesEveryStateOnceInTopologicalOrder) {
       EXPECT_TRUE(seen.insert(s).second);
       EXPECT_EQ(mdp.state(s).i, i);
       EXPECT_EQ(mdp.state(s).j, j);
-      if (i + j > 0) EXPECT_GT(s, previous);
+      if (i + j > 0) {
+        EXPECT_GT(s, previous);
+      }
       previous = s;
     }
   EXPECT_EQ(mdp.coll(), seen.size());

@@ -192,7 +192,9 @@ TEST_P(RealPrism, PrismGamesComputesTheParetoSetsAndTheSingleObjective) {
     if (pareto) args.insert(args.end(), {"-pareto", "-paretoepsilon", "0"});
     const std::string log = run_prism(games, dir, args);
     EXPECT_THAT(error_lines(log), ::testing::IsEmpty()) << "property " << prop << "\n" << log;
-    if (pareto) EXPECT_NE(log.find("Resulting Pareto set:"), std::string::npos) << log;
+    if (pareto) {
+      EXPECT_NE(log.find("Resulting Pareto set:"), std::string::npos) << log;
+    }
     if (prop == n) {
       const auto r = results(log);
       ASSERT_EQ(r.size(), 1u) << log;

@@ -119,7 +119,9 @@ TEST(ReferenceSchedules, FollowTheirDefinition) {
       EXPECT_EQ(a_off, Action::end);
     } else {
       EXPECT_EQ(a_off, Action::off);
-      if (s.i == s.j) EXPECT_EQ(a_on, Action::on);
+      if (s.i == s.j) {
+        EXPECT_EQ(a_on, Action::on);
+      }
     }
   }
   // sigma_on stays localized: it never reaches an s_i^j with j < i.
