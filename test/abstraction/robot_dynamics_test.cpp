@@ -72,7 +72,7 @@ TEST(RoverDynamics, RespectsItsSpeedAndTurnRateLimits) {
   const RobotDynamics dyn(sc);
   double x[4] = {0, 0, 0, 0};
   for (int t = 0; t < 2000; ++t) {
-    double u[4];
+    double u[4] = {0, 0, 0, 0};
     dyn.control(x, 30.0, 10.0, u);
     EXPECT_LE(std::abs(u[0]), sc.rover.max_accel_mps2 + 1e-12);
     EXPECT_LE(std::abs(u[1]), sc.rover.max_turn_rate_radps + 1e-12);
