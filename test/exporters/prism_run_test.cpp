@@ -128,8 +128,9 @@ TEST_P(RealPrism, EveryPropertyRunsAndSingleObjectivesMatchTheBackwardPass) {
   EXPECT_NEAR(number(r[6]), test::optimal_value(mdp, mdp.coll(), Optimum::min), 1e-9);
   EXPECT_NEAR(number(r[7]), test::optimal_value(mdp, none, Optimum::min, test::energy_of), 1e-9);
   EXPECT_NEAR(number(r[8]), test::optimal_value(mdp, none, Optimum::min, test::energy_loc_of), 1e-9);
-  if (GetParam().duration)
+  if (GetParam().duration) {
     EXPECT_NEAR(number(r[9]), test::optimal_value(mdp, none, Optimum::min, test::duration_of), 1e-9);
+  }
   // The P and the one-shot-reward encodings of the constrained query agree (both may be NaN).
   if (r[3] == "NaN" || r[4] == "NaN")
     EXPECT_EQ(r[3], r[4]);
