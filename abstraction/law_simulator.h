@@ -14,14 +14,6 @@
 
 namespace tradeoff {
 
-// Optional per-step callback (the closed-loop validation records sample trajectories with it).
-class StepObserver {
- public:
-  virtual ~StepObserver() = default;
-  // After every integration step, with the state of every particle and the module's status.
-  virtual void on_step(const BeliefParticles& b, bool localization_on, bool booting) = 0;
-};
-
 // What the localization module does during one law.
 struct LawPhase {
   int law = 1;                 // i: drives toward waypoint x~_i
@@ -34,7 +26,6 @@ struct LawPhase {
   int on_after_steps = -1;
   bool booting = false;        // the steps before on_after_steps (or all steps) are booting
   const Cov* q_target = nullptr;  // Q_i, for the trigger's covariance condition
-  StepObserver* observer = nullptr;  // none in the abstraction
 };
 
 // Per-particle bookkeeping over one action (one or more laws); indices are particle slots.
