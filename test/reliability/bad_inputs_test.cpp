@@ -84,7 +84,11 @@ TEST_P(BadInput, RefusedWithAMessageAndNoOutput) {
   const BadInputCase& c = GetParam();
   ScratchDir scratch;
   const std::string case_dir = scratch / "case", out_dir = scratch / "out";
-  fs::copy(kCorpus + "/" + c.name, case_dir, fs::copy_options::recursive);
+  // git keeps no empty folders, so a case that needs no input file may have no folder at all.
+  if (fs::exists(kCorpus + "/" + c.name))
+    fs::copy(kCorpus + "/" + c.name, case_dir, fs::copy_options::recursive);
+  else
+    fs::create_directories(case_dir);
   const auto before = list_tree(case_dir);
 
   std::string message;
