@@ -7,6 +7,9 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+
+#include <unistd.h>
 
 #include "abstraction/mdp_json.h"
 #include "solver/random_mdp.h"
@@ -18,8 +21,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// Per-process names: ctest -j runs these tests in parallel processes, possibly from two build trees.
+fs::path scratch(const std::string& name) {
+  return fs::temp_directory_path() / (name + "-" + std::to_string(::getpid()));
+}
+
 int run(const std::string& args, std::string* out = nullptr) {
-  const fs::path log = fs::temp_directory_path() / "solver_cli_test.log";
+  const fs::path log = scratch("solver_cli_test.log");
   const std::string cmd = std::string(TRADEOFF_BINARY) + " " + args + " > " + log.string() + " 2>&1";
   const int rc = std::system(cmd.c_str());
   if (out) {
@@ -39,7 +47,7 @@ std::string read(const fs::path& p) {
 }
 
 TEST(SolverCli, ParetoOnTinyPrismModel) {
-  const fs::path dir = fs::temp_directory_path() / "solver_cli_tiny";
+  const fs::path dir = scratch("solver_cli_tiny");
   fs::remove_all(dir);
   fs::create_directories(dir);
   write_mdp_json(test::tiny_nm_mdp(), (dir / "mdp.json").string());
@@ -53,10 +61,12 @@ TEST(SolverCli, ParetoOnTinyPrismModel) {
   ASSERT_EQ(run("pareto " + dir.string(), &out), 0);
   EXPECT_EQ(read(dir / "pareto.json"), json);
   EXPECT_EQ(run("pareto " + dir.string() + " --objectives P_targ,Bogus", &out), 2);
+  fs::remove_all(dir);
+  fs::remove(scratch("solver_cli_test.log"));
 }
 
 TEST(SolverCli, ScheduleForAQueryEvaluatesBack) {
-  const fs::path dir = fs::temp_directory_path() / "solver_cli_tri";
+  const fs::path dir = scratch("solver_cli_tri");
   fs::remove_all(dir);
   fs::create_directories(dir);
   RandomTriangularOptions o;
@@ -78,6 +88,8 @@ TEST(SolverCli, ScheduleForAQueryEvaluatesBack) {
   EXPECT_FALSE(fs::exists(dir / "schedule.csv"));
   EXPECT_EQ(run("schedule " + dir.string() + " --vertex 999", &out), 2);
   EXPECT_EQ(run("schedule " + dir.string(), &out), 2);
+  fs::remove_all(dir);
+  fs::remove(scratch("solver_cli_test.log"));
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <unistd.h>
 
 namespace {
 
@@ -55,12 +56,16 @@ std::string e1(double v) { return fmt::format("{:.1f}", std::abs(v) < 5e-13 ? 0.
 class RunCommand : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = (fs::temp_directory_path() / "tradeoff-run-command-test").string();
+    dir_ = (fs::temp_directory_path() / fmt::format("tradeoff-run-command-test-{}", ::getpid())).string();
     fs::remove_all(dir_);
     if (!fs::exists(TRADEOFF_BINARY)) return;
     output_ = run_tool(fmt::format("run {}/scenarios/tiny.yaml -o {} --particles 400 --runs 300 -j 2 -q",
                                    TRADEOFF_SOURCE_DIR, dir_),
                        &status_);
+  }
+  static void TearDownTestSuite() {
+    fs::remove_all(dir_);
+    fs::remove_all(dir_ + "-simulate");
   }
   void SetUp() override {
     if (!fs::exists(TRADEOFF_BINARY)) GTEST_SKIP() << "the tradeoff executable is not built";
