@@ -42,6 +42,16 @@ paper: $(PAPER_REPORTS) $(COMPARE)
 $(OUT)/%/report.md: scenarios/%.yaml $(TRADEOFF)
 	$(TRADEOFF) run $< -o $(OUT)/$* --force -q $(RUN_OPTIONS)
 
+# Predicted versus simulated at every Pareto vertex (scripts/fidelity.sh): out/<name>/fidelity/.
+FIDELITY_RUNS ?= 10000
+FIDELITY := $(foreach s,$(PAPER_PRESENT),$(OUT)/$(s)/fidelity/summary.txt)
+.PHONY: fidelity
+fidelity: $(FIDELITY)
+	@cat $(FIDELITY)
+
+$(OUT)/%/fidelity/summary.txt: $(OUT)/%/report.md
+	scripts/fidelity.sh $(OUT)/$* $(FIDELITY_RUNS) $(TRADEOFF)
+
 $(OUT)/compare/compare.md: $(OUT)/hardware-ipc/report.md $(OUT)/hardware-ipc2/report.md
 	$(TRADEOFF) compare $(OUT)/hardware-ipc $(OUT)/hardware-ipc2 -o $(OUT)/compare
 

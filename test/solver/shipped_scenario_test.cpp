@@ -4,6 +4,8 @@
 // The rover is excluded from "sigma_on is dominated" (both are optimal in the paper).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
 
 #include "abstraction/mdp_builder.h"
@@ -24,33 +26,42 @@ std::vector<std::string> shipped_scenarios() {
   return out;
 }
 
-TEST(ShippedScenarios, SigmaOffIsAVertexAndSigmaOnCanBeMatchedCheaper) {
-  for (const std::string& path : shipped_scenarios()) {
-    SCOPED_TRACE(path);
-    const Scenario sc = load_scenario(path);
-    BuildOptions opt;
-    opt.particles = std::min<std::uint64_t>(sc.particles, 500);
-    opt.threads = 2;
-    opt.show_progress = false;
-    const TriangularMdp mdp = build_mdp(sc, opt);
-    const std::vector<Objective> objectives = scenario_objectives(sc);
-    const ParetoReport r = make_pareto_report(mdp, compute_pareto_front(mdp, objectives));
-    ASSERT_TRUE(r.sigma_off && r.sigma_on);
-    EXPECT_GE(r.sigma_off->vertex, 0) << "sigma_off is not a vertex";
-    // The cheapest schedule with sigma_on's P_targ and P_coll (the LP) spends less energy.
-    Query q;
-    q.optimize = Objective::e_energy;
-    q.constraints = {{Objective::p_targ, Relation::at_least, r.sigma_on->values.p_targ - 1e-12},
-                     {Objective::p_coll, Relation::at_most, r.sigma_on->values.p_coll + 1e-12}};
-    const QueryResult best = solve_query(mdp, q);
-    ASSERT_EQ(best.status, QueryStatus::optimal);
-    EXPECT_LE(best.values.energy_j, r.sigma_on->values.energy_j + 1e-9);
-    if (sc.model != RobotModel::rover) {
-      EXPECT_LT(best.values.energy_j, r.sigma_on->values.energy_j);
-      EXPECT_FALSE(r.sigma_on->pareto_optimal) << "sigma_on should be dominated";
-    }
+// One test per scenario, so that ctest -j runs them side by side and names the one that fails.
+class ShippedScenarios : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ShippedScenarios, SigmaOffIsAVertexAndSigmaOnCanBeMatchedCheaper) {
+  const std::string& path = GetParam();
+  const Scenario sc = load_scenario(path);
+  BuildOptions opt;
+  opt.particles = std::min<std::uint64_t>(sc.particles, 500);
+  opt.threads = 2;
+  opt.show_progress = false;
+  const TriangularMdp mdp = build_mdp(sc, opt);
+  const std::vector<Objective> objectives = scenario_objectives(sc);
+  const ParetoReport r = make_pareto_report(mdp, compute_pareto_front(mdp, objectives));
+  ASSERT_TRUE(r.sigma_off && r.sigma_on);
+  EXPECT_GE(r.sigma_off->vertex, 0) << "sigma_off is not a vertex";
+  // The cheapest schedule with sigma_on's P_targ and P_coll (the LP) spends less energy.
+  Query q;
+  q.optimize = Objective::e_energy;
+  q.constraints = {{Objective::p_targ, Relation::at_least, r.sigma_on->values.p_targ - 1e-12},
+                   {Objective::p_coll, Relation::at_most, r.sigma_on->values.p_coll + 1e-12}};
+  const QueryResult best = solve_query(mdp, q);
+  ASSERT_EQ(best.status, QueryStatus::optimal);
+  EXPECT_LE(best.values.energy_j, r.sigma_on->values.energy_j + 1e-9);
+  if (sc.model != RobotModel::rover) {
+    EXPECT_LT(best.values.energy_j, r.sigma_on->values.energy_j);
+    EXPECT_FALSE(r.sigma_on->pareto_optimal) << "sigma_on should be dominated";
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Shipped, ShippedScenarios, ::testing::ValuesIn(shipped_scenarios()),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           std::string name = std::filesystem::path(info.param).stem().string();
+                           for (char& c : name)
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           return name;
+                         });
 
 }  // namespace
 }  // namespace tradeoff
