@@ -1,22 +1,44 @@
 #include "common/atomic_file.h"
 
+#include <limits.h>
 #include <unistd.h>
 
+#include <array>
+#include <atomic>
 #include <cstdio>
-#include <mutex>
-#include <set>
+#include <cstring>
 #include <stdexcept>
 
 namespace tradeoff {
 namespace {
 
-std::mutex& pending_mutex() {
-  static std::mutex m;
-  return m;
+// The temporaries a signal handler must remove. A handler may only touch lock-free atomics and
+// call async-signal-safe functions (unlink), so the table is a fixed array of slots with their
+// own path buffers rather than a container behind a mutex. A slot is written while `claimed` and
+// readable only once `live`; a path too long for a slot, or a full table, is simply not
+// registered (its temporary can then survive a signal, never a normal exit).
+enum SlotState : int { kFree = 0, kClaimed = 1, kLive = 2 };
+struct PendingSlot {
+  std::atomic<int> state{kFree};
+  char path[PATH_MAX];
+};
+static_assert(std::atomic<int>::is_always_lock_free);
+std::array<PendingSlot, 128> g_pending;
+
+int register_pending(const std::string& path) {
+  if (path.size() >= PATH_MAX) return -1;
+  for (std::size_t i = 0; i < g_pending.size(); ++i) {
+    int expected = kFree;
+    if (!g_pending[i].state.compare_exchange_strong(expected, kClaimed)) continue;
+    std::memcpy(g_pending[i].path, path.c_str(), path.size() + 1);
+    g_pending[i].state.store(kLive, std::memory_order_release);
+    return static_cast<int>(i);
+  }
+  return -1;
 }
-std::set<std::string>& pending() {
-  static std::set<std::string> s;
-  return s;
+
+void unregister_pending(int slot) {
+  if (slot >= 0) g_pending[static_cast<std::size_t>(slot)].state.store(kFree, std::memory_order_release);
 }
 
 }  // namespace
@@ -24,12 +46,12 @@ std::set<std::string>& pending() {
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
   // The pid keeps two concurrent processes writing the same directory apart.
   tmp_path_ = path_ + ".tmp." + std::to_string(::getpid());
-  {
-    std::lock_guard<std::mutex> lock(pending_mutex());
-    pending().insert(tmp_path_);
-  }
+  slot_ = register_pending(tmp_path_);
   out_.open(tmp_path_, std::ios::binary | std::ios::trunc);
-  if (!out_) throw std::runtime_error("cannot create output file " + tmp_path_);
+  if (!out_) {
+    unregister_pending(slot_);  // no destructor runs for an object whose constructor threw
+    throw std::runtime_error("cannot create output file " + tmp_path_);
+  }
 }
 
 AtomicFile::~AtomicFile() {
@@ -37,8 +59,7 @@ AtomicFile::~AtomicFile() {
     out_.close();
     std::remove(tmp_path_.c_str());
   }
-  std::lock_guard<std::mutex> lock(pending_mutex());
-  pending().erase(tmp_path_);
+  unregister_pending(slot_);
 }
 
 void AtomicFile::commit() {
@@ -48,6 +69,8 @@ void AtomicFile::commit() {
   if (std::rename(tmp_path_.c_str(), path_.c_str()) != 0)
     throw std::runtime_error("cannot rename " + tmp_path_ + " to " + path_);
   committed_ = true;
+  unregister_pending(slot_);
+  slot_ = -1;
 }
 
 void write_file_atomically(const std::string& path, const std::string& content) {
@@ -57,11 +80,8 @@ void write_file_atomically(const std::string& path, const std::string& content) 
 }
 
 void remove_pending_temporaries() {
-  // Called on the way out after a signal; a lock could already be held by the interrupted
-  // thread, so try it and give up rather than deadlock.
-  std::unique_lock<std::mutex> lock(pending_mutex(), std::try_to_lock);
-  if (!lock.owns_lock()) return;
-  for (const auto& p : pending()) ::unlink(p.c_str());
+  for (PendingSlot& slot : g_pending)
+    if (slot.state.load(std::memory_order_acquire) == kLive) ::unlink(slot.path);
 }
 
 }  // namespace tradeoff

@@ -24,13 +24,14 @@ class AtomicFile {
   std::string tmp_path_;
   std::ofstream out_;
   bool committed_ = false;
+  int slot_ = -1;  // this file's entry in the table the signal handler reads (-1: none)
 };
 
 // Convenience: write `content` to `path` atomically.
 void write_file_atomically(const std::string& path, const std::string& content);
 
-// Removes the temporary files of every AtomicFile still open (called from signal handlers'
-// clean-up path in main); safe to call more than once.
+// Removes the temporary files of every AtomicFile still open; async-signal-safe (main's SIGINT /
+// SIGTERM handler calls it) and safe to call more than once.
 void remove_pending_temporaries();
 
 }  // namespace tradeoff
