@@ -14,7 +14,7 @@ controller:
   gains: {k1: 1.0, k2: 2.236, k3: 1.0, k4: 2.236}
   v_min_mps: 0.05
   eps_mean_m: 0.003           # trigger: the estimate within 3 mm of the waypoint ...
-  eps_var: 1.0e-5             # ... and P within 1e-5 of Q_i
+  eps_var: 1.0e-4             # ... and P within 1e-4 of Q_i (docs/scenarios.md: why not tighter)
   timeout_s: 150
   reach_radius_m: 0.06        # Delta t_i: the noise-free loop enters 6 cm of the waypoint
 workspace:
