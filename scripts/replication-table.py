@@ -3,6 +3,7 @@
 # beside ours from `make paper` (out/<name>/pareto.json, report.md, fidelity/summary.txt).
 #
 # usage: scripts/replication-table.py [OUT]   (default out/); prints Markdown on stdout.
+import csv
 import json
 import re
 import sys
@@ -25,13 +26,30 @@ def ours(out: Path, name: str):
     pareto = json.loads((d / "pareto.json").read_text())
     report = (d / "report.md").read_text()
     m = re.search(r"(\d+) state-action pairs", report)
-    pairs = int(m.group(1)) if m else None
+    w = re.search(r"(\d+) waypoints", report)
+    # The paper's counts leave out the n + 1 `end` choices of s_n^j (docs/semantics.md).
+    pairs = int(m.group(1)) - (int(w.group(1)) + 1) if m and w else None
     on = pareto["sigma_on"]["values"]
     off = pareto["sigma_off"]["values"]
     saved = 100.0 * (1.0 - off["E_energy"] / on["E_energy"])
-    fidelity = d / "fidelity" / "summary.txt"
-    return (pairs, len(pareto["vertices"]), on["E_energy"], off["P_targ"], off["P_coll"], saved,
-            fidelity.read_text().strip().splitlines() if fidelity.exists() else None)
+    return (pairs, len(pareto["vertices"]), on["E_energy"], off["P_targ"], off["P_coll"], saved)
+
+
+# Worst prediction error over the vertices of OUT/<name>/fidelity/validation.csv, per objective:
+# probabilities in percentage points, expectations in % of the prediction.
+def fidelity_row(out: Path, name: str):
+    path = out / name / "fidelity" / "validation.csv"
+    if not path.exists():
+        return None
+    rows = list(csv.DictReader(path.open()))
+    worst = {}
+    for r in rows:
+        o, p, m = r["objective"], float(r["predicted"]), float(r["simulated"])
+        d = 100.0 * (m - p) if o.startswith("P_") else (100.0 * (m - p) / p if p else 0.0)
+        if abs(d) >= abs(worst.get(o, 0.0)):
+            worst[o] = d
+    inside = sum(r["predicted_inside_ci95"] == "yes" for r in rows)
+    return len({r["schedule"] for r in rows}), rows[0]["runs"], inside, len(rows), worst
 
 
 def cell(paper, mine, fmt):
@@ -41,10 +59,9 @@ def cell(paper, mine, fmt):
 
 def main() -> int:
     out = Path(sys.argv[1] if len(sys.argv) > 1 else "out")
-    print("| scenario | state-action pairs | Pareto vertices | sigma_on E_energy [J] "
+    print("| scenario | state-action pairs (without `end`) | Pareto vertices | sigma_on E_energy [J] "
           "| sigma_off P_targ | sigma_off P_coll | sigma_off E_energy saved [%] |")
     print("|---|---:|---:|---:|---:|---:|---:|")
-    notes = []
     for name, paper in PAPER.items():
         if not (out / name / "pareto.json").exists():
             print(f"| {name} | (not run) | | | | | |")
@@ -53,13 +70,20 @@ def main() -> int:
         print(f"| {name} | {cell(paper[0], mine[0], 'd')} | {cell(paper[1], mine[1], 'd')} "
               f"| {cell(paper[2], mine[2], '.0f')} | {cell(paper[3], mine[3], '.4f')} "
               f"| {cell(paper[4], mine[4], '.4f')} | {cell(paper[5], mine[5], '.1f')} |")
-        if mine[6]:
-            notes.extend(mine[6])
-    if notes:
-        print("\nPredicted versus simulated at every Pareto vertex (scripts/fidelity.sh):\n")
-        print("```")
-        print("\n".join(notes))
-        print("```")
+    fid = {name: fidelity_row(out, name) for name in PAPER}
+    if any(fid.values()):
+        print("\nPredicted versus simulated at every Pareto vertex (`make fidelity`): the worst "
+              "difference over the vertices, simulated minus predicted.\n")
+        print("| scenario | vertices x runs | inside 95% interval | P_targ [pp] | P_coll [pp] "
+              "| E_energy [%] | E_energy_loc [%] | E_duration [%] |")
+        print("|---|---:|---:|---:|---:|---:|---:|---:|")
+        for name, f in fid.items():
+            if not f:
+                continue
+            v, runs, inside, total, w = f
+            cells = " | ".join(f"{w.get(o, 0.0):+.2f}" for o in
+                               ("P_targ", "P_coll", "E_energy", "E_energy_loc", "E_duration"))
+            print(f"| {name} | {v} x {runs} | {inside} of {total} | {cells} |")
     return 0
 
 
