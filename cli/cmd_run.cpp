@@ -18,6 +18,7 @@
 #include "cli/pipeline.h"
 #include "common/atomic_file.h"
 #include "common/input_error.h"
+#include "common/staged_directory.h"
 #include "solver/objective.h"
 #include "solver/pareto_report.h"
 #include "solver/schedule.h"
@@ -80,15 +81,19 @@ int run_run(const std::vector<std::string>& args) {
   const auto start = std::chrono::steady_clock::now();
   const Scenario sc = load_scenario(scenario_path);
   check_abstraction_memory(sc, ab);
-  prepare_output_directory(out_dir, sc, ab.force);
-  const fs::path out(out_dir);
+  prepare_output_directory(out_dir, sc, ab.force, /*stamp=*/false);
+  // Everything is written into a staging folder and moved into OUT at the end: an interrupted
+  // run leaves OUT as the previous run left it, not half old and half new.
+  StagedDirectory staged(out_dir);
+  const fs::path out(staged.path());
+  write_scenario_stamp(staged.path(), sc);
   write_file_atomically((out / "scenario.yaml").string(), read_bytes(scenario_path));
 
   // 1. Abstraction and every model format.
   BuildStats stats;
   const TriangularMdp mdp = abstract_scenario(sc, ab, &stats);
   write_mdp_json(mdp, (out / "mdp.json").string());
-  write_all_exports(mdp, sc, out_dir);
+  write_all_exports(mdp, sc, out.string());
   const double t_abstract = seconds_since(start);
 
   // 2. The front and the schedules to validate (every solver call is in compute_design_points).
@@ -128,7 +133,7 @@ int run_run(const std::vector<std::string>& args) {
     r.schedule_file = "schedules/" + p.name + ".csv";
     results.push_back(std::move(r));
   }
-  write_validation_outputs(results, sc, out_dir);
+  write_validation_outputs(results, sc, out.string());
   const double t_validate = seconds_since(t2);
 
   // 4. Figures and the report.
@@ -137,7 +142,7 @@ int run_run(const std::vector<std::string>& args) {
     write_workspace_data(sc, (out / "figures").string());
     write_front_data(design.report, (out / "figures").string());
   } else {
-    figures = make_run_figures(sc, design.report, results, out_dir);
+    figures = make_run_figures(sc, design.report, results, out.string());
   }
   RunReportInput in;
   in.scenario = &sc;
@@ -147,6 +152,7 @@ int run_run(const std::vector<std::string>& args) {
   for (const std::string& f : figures.files)
     if (f.size() > 4 && f.substr(f.size() - 4) == ".svg") in.figures.push_back(f);
   write_file_atomically((out / "report.md").string(), run_report_markdown(in));
+  staged.commit();
 
   // Summary.
   const ParetoReport& rep = design.report;
@@ -171,7 +177,7 @@ int run_run(const std::vector<std::string>& args) {
   std::cout << fmt::format("{} predicted value(s) outside the 95% interval of {} runs\n", outside, runs);
   std::cout << fmt::format("time: abstraction {:.2f} s, front + schedules {:.2f} s, validation {:.2f} s, total {:.2f} s\n",
                            t_abstract, t_solve, t_validate, seconds_since(start));
-  std::cout << "wrote " << (out / "report.md").string() << "\n";
+  std::cout << "wrote " << (fs::path(out_dir) / "report.md").string() << "\n";
   return kOk;
 }
 

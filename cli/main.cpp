@@ -1,5 +1,5 @@
 // Entry point of `tradeoff`: dispatches to a registered subcommand and maps exceptions to exit
-// codes (the only place that catches). SIGINT/SIGTERM remove half-written temporaries first.
+// codes (the only place that catches). SIGINT/SIGTERM remove half-written temporaries and staging folders first.
 #include <csignal>
 #include <cstdio>
 #include <exception>
@@ -10,6 +10,7 @@
 
 #include "cli/command.h"
 #include "common/atomic_file.h"
+#include "common/staged_directory.h"
 #include "common/input_error.h"
 
 namespace tradeoff::cli {
@@ -27,6 +28,7 @@ using namespace tradeoff::cli;
 
 extern "C" void on_signal(int sig) {
   tradeoff::remove_pending_temporaries();
+  tradeoff::remove_staged_directories();
   std::signal(sig, SIG_DFL);
   std::raise(sig);
 }

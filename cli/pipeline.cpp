@@ -24,17 +24,20 @@ void add_abstraction_options(po::options_description& opts, AbstractionOptions& 
       ("quiet,q", po::bool_switch(&ab.quiet), "no progress display on stderr");
 }
 
-void prepare_output_directory(const std::string& out_dir, const Scenario& sc, bool force) {
+void write_scenario_stamp(const std::string& dir, const Scenario& sc) {
+  write_file_atomically((std::filesystem::path(dir) / "scenario.hash").string(), sc.source_hash + "\n");
+}
+
+void prepare_output_directory(const std::string& out_dir, const Scenario& sc, bool force, bool stamp) {
   namespace fs = std::filesystem;
   ensure_output_directory(out_dir);
-  const fs::path stamp = fs::path(out_dir) / "scenario.hash";
-  std::ifstream in(stamp);
+  std::ifstream in(fs::path(out_dir) / "scenario.hash");
   std::string previous;
   if (in && std::getline(in, previous) && !previous.empty() && previous != sc.source_hash && !force)
     throw InputError(out_dir, 0, "-o",
                      "this output directory holds results of another scenario (hash " + previous +
                          "); expected a fresh directory, or --force to overwrite");
-  write_file_atomically(stamp.string(), sc.source_hash + "\n");
+  if (stamp) write_scenario_stamp(out_dir, sc);
 }
 
 namespace {

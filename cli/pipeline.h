@@ -26,8 +26,10 @@ struct AbstractionOptions {
 void add_abstraction_options(po::options_description& opts, AbstractionOptions& ab);
 
 // Creates OUT if needed. An existing OUT made from a different scenario (by its hash, kept in
-// OUT/scenario.hash) is refused unless `force`; then records this scenario's hash.
-void prepare_output_directory(const std::string& out_dir, const Scenario& sc, bool force);
+// OUT/scenario.hash) is refused unless `force`; then records this scenario's hash there, unless
+// `stamp` is false (`run` stamps its staging folder instead, see write_scenario_stamp).
+void prepare_output_directory(const std::string& out_dir, const Scenario& sc, bool force, bool stamp = true);
+void write_scenario_stamp(const std::string& dir, const Scenario& sc);
 
 TriangularMdp abstract_scenario(const Scenario& sc, const AbstractionOptions& ab, BuildStats* stats);
 // Refuses (InputError) what abstract_scenario would refuse for memory; call it before

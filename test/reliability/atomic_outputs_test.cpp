@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <string>
@@ -93,6 +94,39 @@ TEST_P(Interrupted, LeavesThePreviousOutputsAndNoTemporaries) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Signals, Interrupted, ::testing::Values(SIGINT, SIGTERM),
+                         [](const ::testing::TestParamInfo<int>& i) {
+                           return std::string(i.param == SIGINT ? "SIGINT" : "SIGTERM");
+                         });
+
+// `run` writes for minutes (models, front, schedules, then validation, figures, report): stopped
+// after it has written the front into its staging folder, during the validation, the output
+// directory is still exactly the previous run's, and the staging folder is gone.
+class InterruptedRun : public ::testing::TestWithParam<int> {};
+
+TEST_P(InterruptedRun, LeavesThePreviousRunWhole) {
+  const int sig = GetParam();
+  ScratchDir scratch;
+  const std::string out = scratch / "out";
+  ASSERT_EQ(run_cli({"run", kTiny, "-o", out, "-N", "100", "-R", "20", "-q", "--no-figures"}, scratch.path())
+                .exit_code,
+            0);
+  const auto before = contents(out);
+  ASSERT_TRUE(before.count("report.md") && before.count("validation.json"));
+  for (const auto& [name, text] : before) EXPECT_EQ(name.find(".partial-"), std::string::npos) << name;
+
+  // Other particle and run counts: every file of the new run would differ from the previous.
+  const pid_t pid = spawn({"run", kTiny, "-o", out, "-N", "300", "-R", "5000000", "-j", "1", "--no-figures"});
+  const std::string staged_front = out + "/.partial-" + std::to_string(pid) + "/pareto.json";
+  for (int k = 0; k < 120000 && !std::filesystem::exists(staged_front); ++k)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  ASSERT_TRUE(std::filesystem::exists(staged_front)) << "the run never reached its validation";
+  ASSERT_EQ(::kill(pid, sig), 0);
+  EXPECT_EQ(wait_exit(pid), 128 + sig) << "expected the run to die of the signal";
+
+  EXPECT_EQ(contents(out), before) << "previous outputs changed, or a temporary or staging folder left";
+}
+
+INSTANTIATE_TEST_SUITE_P(Signals, InterruptedRun, ::testing::Values(SIGINT, SIGTERM),
                          [](const ::testing::TestParamInfo<int>& i) {
                            return std::string(i.param == SIGINT ? "SIGINT" : "SIGTERM");
                          });
