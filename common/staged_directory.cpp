@@ -7,7 +7,6 @@
 #include <sys/syscall.h>
 #include <unistd.h>
 
-#include <cstring>
 #include <filesystem>
 #include <stdexcept>
 #include <system_error>
@@ -22,6 +21,15 @@ namespace fs = std::filesystem;
 
 SignalSafePathTable<8> g_staging;
 
+// The record getdents64 fills in (glibc declares no type for it).
+struct linux_dirent64 {
+  unsigned long long d_ino;
+  long long d_off;
+  unsigned short d_reclen;
+  unsigned char d_type;
+  char d_name[1];
+};
+
 // Removes the tree below the open directory `dir_fd` with raw system calls only (getdents64,
 // unlinkat, openat), so that a signal handler may call it. Output trees are shallow; deeper
 // levels than `depth_left` are left alone rather than risk the handler's stack.
@@ -32,13 +40,6 @@ void remove_below(int dir_fd, int depth_left) {
     if (n <= 0) return;
     bool removed_any = false;
     for (long off = 0; off < n;) {
-      struct linux_dirent64 {
-        unsigned long long d_ino;
-        long long d_off;
-        unsigned short d_reclen;
-        unsigned char d_type;
-        char d_name[1];
-      };
       const auto* e = reinterpret_cast<const linux_dirent64*>(buf + off);
       off += e->d_reclen;
       const char* name = e->d_name;

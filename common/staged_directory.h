@@ -19,7 +19,6 @@ class StagedDirectory {
   StagedDirectory& operator=(const StagedDirectory&) = delete;
 
   const std::string& path() const { return staging_; }  // where to write
-  const std::string& final_path() const { return final_; }
   void commit();  // throws std::runtime_error if a file cannot be moved
 
  private:

@@ -4,27 +4,20 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
 #include <memory>
-#include <sstream>
 #include <vector>
 
 #include "common/atomic_file.h"
-#include "../reliability/scratch_dir.h"
+#include "test/cli/cli_runner.h"
+#include "test/reliability/scratch_dir.h"
 
 namespace tradeoff {
 namespace {
 
 namespace fs = std::filesystem;
 using testing::list_tree;
+using testing::slurp;
 using testing::ScratchDir;
-
-std::string read(const std::string& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 TEST(AtomicFile, FinalNameAppearsOnlyOnCommit) {
   ScratchDir dir;
@@ -33,7 +26,7 @@ TEST(AtomicFile, FinalNameAppearsOnlyOnCommit) {
   EXPECT_FALSE(fs::exists(dir / "a.txt"));
   EXPECT_EQ(list_tree(dir.path()).size(), 1u);  // the temporary
   f.commit();
-  EXPECT_EQ(read(dir / "a.txt"), "new");
+  EXPECT_EQ(slurp(dir / "a.txt"), "new");
   EXPECT_EQ(list_tree(dir.path()), (std::set<std::string>{"a.txt"}));
 }
 
@@ -41,7 +34,7 @@ TEST(AtomicFile, AbandonedFileKeepsThePreviousContent) {
   ScratchDir dir;
   write_file_atomically(dir / "a.txt", "old");
   { AtomicFile f(dir / "a.txt"); f.stream() << "half-written"; }
-  EXPECT_EQ(read(dir / "a.txt"), "old");
+  EXPECT_EQ(slurp(dir / "a.txt"), "old");
   EXPECT_EQ(list_tree(dir.path()), (std::set<std::string>{"a.txt"}));
 }
 
@@ -54,7 +47,7 @@ TEST(AtomicFile, SignalCleanUpRemovesOnlyOpenTemporaries) {
   remove_pending_temporaries();
   EXPECT_EQ(list_tree(dir.path()), (std::set<std::string>{"done.txt"}));
   remove_pending_temporaries();  // a second call is harmless
-  EXPECT_EQ(read(dir / "done.txt"), "kept");
+  EXPECT_EQ(slurp(dir / "done.txt"), "kept");
 }
 
 TEST(AtomicFile, SlotsAreReusedAfterManyFilesAndFailedOpens) {
@@ -78,7 +71,7 @@ TEST(AtomicFile, ManyOpenAtOnceAllCommit) {
   }
   for (auto& f : files) f->commit();
   EXPECT_EQ(list_tree(dir.path()).size(), 300u);
-  EXPECT_EQ(read(dir / "g299"), "299");
+  EXPECT_EQ(slurp(dir / "g299"), "299");
 }
 
 }  // namespace

@@ -4,26 +4,19 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
-#include "../reliability/scratch_dir.h"
 #include "common/atomic_file.h"
 #include "common/staged_directory.h"
+#include "test/cli/cli_runner.h"
+#include "test/reliability/scratch_dir.h"
 
 namespace tradeoff {
 namespace {
 
 namespace fs = std::filesystem;
 using testing::list_tree;
+using testing::slurp;
 using testing::ScratchDir;
-
-std::string read(const std::string& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 // A previous run's outputs: report.md and figures/a.dat.
 void previous_run(const ScratchDir& dir) {
@@ -46,12 +39,12 @@ TEST(StagedDirectory, CommitMovesEveryFileOverThePreviousOnes) {
     StagedDirectory staged(dir.path());
     EXPECT_EQ(fs::path(staged.path()).parent_path(), fs::path(dir.path()));
     stage_new_run(staged);
-    EXPECT_EQ(read(dir / "report.md"), "old report");  // nothing visible before commit
+    EXPECT_EQ(slurp(dir / "report.md"), "old report");  // nothing visible before commit
     staged.commit();
   }
-  EXPECT_EQ(read(dir / "report.md"), "new report");
-  EXPECT_EQ(read(dir / "figures/a.dat"), "new a");
-  EXPECT_EQ(read(dir / "figures/deep/b.dat"), "new b");
+  EXPECT_EQ(slurp(dir / "report.md"), "new report");
+  EXPECT_EQ(slurp(dir / "figures/a.dat"), "new a");
+  EXPECT_EQ(slurp(dir / "figures/deep/b.dat"), "new b");
   EXPECT_EQ(list_tree(dir.path()),
             (std::set<std::string>{"report.md", "figures", "figures/a.dat", "figures/deep", "figures/deep/b.dat"}));
 }
@@ -65,7 +58,7 @@ TEST(StagedDirectory, AbandonedRunLeavesThePreviousOutputs) {
     stage_new_run(staged);
   }
   EXPECT_EQ(list_tree(dir.path()), before);
-  EXPECT_EQ(read(dir / "report.md"), "old report");
+  EXPECT_EQ(slurp(dir / "report.md"), "old report");
 }
 
 TEST(StagedDirectory, SignalCleanUpRemovesTheWholeStagingTree) {
