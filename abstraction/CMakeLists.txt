@@ -15,4 +15,4 @@ if(TRADEOFF_HOST_HAS_AVX2)
   # assumption at the SSE2 value every other file uses, or aligned loads fault.
   list(APPEND TRADEOFF_KERNEL_FLAGS -mavx2 -mfma -DEIGEN_MAX_ALIGN_BYTES=16 -DEIGEN_MAX_STATIC_ALIGN_BYTES=16)
 endif()
-set_source_files_properties(law_simulator.cpp PROPERTIES COMPILE_OPTIONS "${TRADEOFF_KERNEL_FLAGS}")
+set_source_files_properties(law_simulator.cpp covariance_lanes.cpp PROPERTIES COMPILE_OPTIONS "${TRADEOFF_KERNEL_FLAGS}")

@@ -1,7 +1,8 @@
 // BeliefParticles: a belief as N joint samples (true state x, estimate x_hat), stored as
 // structure-of-arrays so the per-step loops stream through memory, plus what all particles share:
-// the filter covariance P, the noise-free nominal state it is linearized along, and the sensor
-// clock (steps since the last measurement).
+// the noise-free nominal state and the sensor clock (steps since the last measurement). The
+// filter covariance is either one matrix shared by all particles (P) or, for the extended filter
+// of the unicycle and rover, one per particle (p: the ten entries of its upper triangle).
 #pragma once
 
 #include <array>
@@ -12,15 +13,24 @@
 
 namespace tradeoff {
 
+// Entries of a symmetric 4x4 covariance stored per particle, row-major upper triangle:
+// (0,0) (0,1) (0,2) (0,3) (1,1) (1,2) (1,3) (2,2) (2,3) (3,3).
+constexpr int kCovEntries = 10;
+constexpr int cov_entry(int r, int c) {
+  return r <= c ? r * kMaxStateDim - r * (r - 1) / 2 + (c - r) : cov_entry(c, r);
+}
+
 struct BeliefParticles {
   int dim = 0;
   std::array<std::vector<double>, kMaxStateDim> x;   // true state, component-major
   std::array<std::vector<double>, kMaxStateDim> xh;  // estimate
-  Cov P;                                              // shared covariance
+  Cov P;                                              // shared covariance (when p is empty)
+  std::array<std::vector<double>, kCovEntries> p;     // per-particle covariance, entry-major
   std::array<double, kMaxStateDim> nominal{};         // noise-free nominal (x = x_hat)
   int steps_since_measurement = 0;
 
   std::size_t size() const { return x[0].size(); }
+  bool per_particle_covariance() const { return !p[0].empty(); }
   void resize(int state_dim, std::size_t n) {
     dim = state_dim;
     for (int d = 0; d < kMaxStateDim; ++d) {
@@ -28,9 +38,21 @@ struct BeliefParticles {
       xh[d].assign(d < dim ? n : 0, 0.0);
     }
   }
+  // Gives every particle its own copy of `cov` (a 4x4 covariance).
+  void set_per_particle_covariance(const Cov& cov) {
+    for (int r = 0; r < kMaxStateDim; ++r)
+      for (int c = r; c < kMaxStateDim; ++c) p[cov_entry(r, c)].assign(size(), cov(r, c));
+  }
+  Cov particle_covariance(std::size_t k) const {
+    Cov c(kMaxStateDim, kMaxStateDim);
+    for (int r = 0; r < kMaxStateDim; ++r)
+      for (int s = 0; s < kMaxStateDim; ++s) c(r, s) = p[cov_entry(r, s)][k];
+    return c;
+  }
   // Bytes needed for n particles of this dimension (for the memory estimate before allocating).
-  static std::size_t bytes_for(int state_dim, std::size_t n) {
-    return 2 * static_cast<std::size_t>(state_dim) * n * sizeof(double);
+  static std::size_t bytes_for(int state_dim, std::size_t n, bool per_particle_covariance) {
+    const std::size_t per = 2 * static_cast<std::size_t>(state_dim) + (per_particle_covariance ? kCovEntries : 0);
+    return per * n * sizeof(double);
   }
 };
 

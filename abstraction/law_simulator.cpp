@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "abstraction/covariance_lanes.h"
 #include "abstraction/kalman_filter.h"
 
 namespace tradeoff {
@@ -19,14 +20,18 @@ constexpr std::size_t kLaneBlock = 8;
 struct Lanes {
   std::size_t count = 0;  // padded size
   std::array<std::vector<double>, kMaxStateDim> x, xh, noise;
+  std::array<std::vector<double>, kCovEntries> p;  // per-particle covariance (empty when shared)
+  std::vector<unsigned char> stop;                 // the trigger's verdict per lane
   std::vector<double> running;          // 1.0 while the particle runs this law, else 0.0
   std::vector<std::uint32_t> slot;      // particle slot in the belief (keys the random streams)
   std::vector<std::uint32_t> steps;     // steps run in this law
   std::vector<std::uint8_t> collided;
   std::array<std::vector<std::uint32_t>, 4> raw;  // Philox output words
 
-  void resize(std::size_t n) {
+  void resize(std::size_t n, bool per_particle_covariance) {
     count = n;
+    for (auto& e : p) e.assign(per_particle_covariance ? n : 0, 0.0);
+    stop.assign(n, 0);
     for (int d = 0; d < kMaxStateDim; ++d) {
       x[d].assign(n, 0.0);
       xh[d].assign(n, 0.0);
@@ -210,9 +215,11 @@ std::uint64_t LawSimulator::run(BeliefParticles& b, const LawPhase& phase,
                                 const RandomStream& process_noise,
                                 const RandomStream& measurement_noise,
                                 std::uint64_t& step_counter, std::vector<std::uint32_t>& active,
-                                ParticleLedger& ledger, std::uint64_t* timeouts,
-                                bool linearize_at_estimate) const {
+                                ParticleLedger& ledger, std::uint64_t* timeouts) const {
   const int dim = dyn_.dim();
+  // Per-particle covariances exist for the extended filter only (dim 4); see BeliefParticles.
+  const bool own_p = b.per_particle_covariance();
+  const int cov_entries = own_p ? kCovEntries : 0;
   const bool triggered = phase.on_after_steps >= 0;
   const Cov Qd = dyn_.process_covariance();
   const double eps2 = eps_mean_m_ * eps_mean_m_;
@@ -220,7 +227,7 @@ std::uint64_t LawSimulator::run(BeliefParticles& b, const LawPhase& phase,
 
   // Copy the running particles into lanes; padding lanes never run.
   Lanes L;
-  L.resize(padded(active.size()));
+  L.resize(padded(active.size()), own_p);
   std::size_t live = active.size();
   for (std::size_t l = 0; l < live; ++l) {
     const std::uint32_t p = active[l];
@@ -230,13 +237,16 @@ std::uint64_t LawSimulator::run(BeliefParticles& b, const LawPhase& phase,
       L.x[d][l] = b.x[d][p];
       L.xh[d][l] = b.xh[d][p];
     }
+    for (int k = 0; k < cov_entries; ++k) L.p[k][l] = b.p[k][p];
   }
   // Padding lanes hold a harmless copy of lane 0 so that no NaN can arise in them.
-  for (std::size_t l = live; l < L.count; ++l)
+  for (std::size_t l = live; l < L.count; ++l) {
     for (int d = 0; d < dim; ++d) {
       L.x[d][l] = live ? L.x[d][0] : 0.0;
       L.xh[d][l] = live ? L.xh[d][0] : 0.0;
     }
+    for (int k = 0; k < cov_entries; ++k) L.p[k][l] = live ? L.p[k][0] : 0.0;
+  }
 
   auto retire = [&](std::size_t l) {  // hand a lane's particle back to the belief and ledger
     const std::uint32_t p = L.slot[l];
@@ -244,6 +254,7 @@ std::uint64_t LawSimulator::run(BeliefParticles& b, const LawPhase& phase,
       b.x[d][p] = L.x[d][l];
       b.xh[d][p] = L.xh[d][l];
     }
+    for (int k = 0; k < cov_entries; ++k) b.p[k][p] = L.p[k][l];
     const std::uint32_t s = L.steps[l];
     ledger.steps_total[p] += s;
     if (triggered) {
@@ -269,10 +280,15 @@ std::uint64_t LawSimulator::run(BeliefParticles& b, const LawPhase& phase,
     // The localization's first measurement comes one full period after it switches on.
     if (triggered && t == phase.on_after_steps && t > 0) b.steps_since_measurement = 0;
 
-    // Shared covariance, linearized along the nominal (or this robot's own estimate).
-    double lin[kMaxStateDim];
-    for (int d = 0; d < dim; ++d) lin[d] = linearize_at_estimate ? L.xh[d][0] : b.nominal[d];
-    covariance_predict(b.P, dyn_.transition_jacobian(lin), Qd);
+    // The covariance's prediction, linearized at each particle's estimate before it moves, or
+    // (shared) once along the nominal.
+    double* pl[kCovEntries] = {};
+    for (int k = 0; k < cov_entries; ++k) pl[k] = L.p[k].data();
+    if (own_p)
+      predict_covariance_lanes(L.count, L.xh[2].data(), L.xh[3].data(), pl, L.running.data(), dyn_.dt_s(),
+                               Qd(0, 0));
+    else
+      covariance_predict(b.P, dyn_.transition_jacobian(b.nominal.data()), Qd);
     double u[kMaxStateDim];
     dyn_.control(b.nominal.data(), phase.wx, phase.wy, u);
     dyn_.predict(b.nominal.data(), u);
@@ -296,14 +312,26 @@ std::uint64_t LawSimulator::run(BeliefParticles& b, const LawPhase& phase,
     if (++b.steps_since_measurement >= period) {
       b.steps_since_measurement = 0;
       measured = true;
-      const Cov K = covariance_update(b.P, sigma);
       draw_normals(L, measurement_noise, static_cast<std::uint32_t>(step_counter));
-      measure_lanes(L, dim, K, sigma);
+      if (own_p) {
+        double* e[4] = {L.xh[0].data(), L.xh[1].data(), L.xh[2].data(), L.xh[3].data()};
+        const double* x[4] = {L.x[0].data(), L.x[1].data(), L.x[2].data(), L.x[3].data()};
+        const double* z[4] = {L.noise[0].data(), L.noise[1].data(), L.noise[2].data(), L.noise[3].data()};
+        update_covariance_lanes(L.count, e, x, z, pl, L.running.data(), sigma);
+      } else {
+        const Cov K = covariance_update(b.P, sigma);
+        measure_lanes(L, dim, K, sigma);
+      }
     }
 
     // Trigger of eq. (termrule) once localization is on, checked when the estimate is new.
-    if (loc_on && measured && phase.q_target != nullptr &&
-        (b.P - *phase.q_target).cwiseAbs().maxCoeff() < eps_var_) {
+    if (own_p && loc_on && measured && phase.q_target != nullptr) {
+      running -= trigger_lanes(L.count, L.xh[0].data(), L.xh[1].data(), pl, L.running.data(),
+                               *phase.q_target, eps_var_, phase.wx, phase.wy, eps2, L.stop.data());
+      for (std::size_t l = 0; l < L.count; ++l)
+        if (L.stop[l]) L.running[l] = 0.0;
+    } else if (!own_p && loc_on && measured && phase.q_target != nullptr &&
+               (b.P - *phase.q_target).cwiseAbs().maxCoeff() < eps_var_) {
       for (std::size_t l = 0; l < L.count; ++l) {
         if (L.running[l] == 0.0) continue;
         const double ex = L.xh[0][l] - phase.wx, ey = L.xh[1][l] - phase.wy;
@@ -331,6 +359,7 @@ std::uint64_t LawSimulator::run(BeliefParticles& b, const LawPhase& phase,
             L.x[d][keep] = L.x[d][l];
             L.xh[d][keep] = L.xh[d][l];
           }
+          for (int k = 0; k < cov_entries; ++k) L.p[k][keep] = L.p[k][l];
         }
         L.running[keep] = 1.0;
         ++keep;
@@ -344,6 +373,7 @@ std::uint64_t LawSimulator::run(BeliefParticles& b, const LawPhase& phase,
           L.x[d][l] = L.x[d][0];
           L.xh[d][l] = L.xh[d][0];
         }
+        for (int k = 0; k < cov_entries; ++k) L.p[k][l] = L.p[k][0];
       }
       L.count = n;
     }

@@ -53,13 +53,13 @@ class LawSimulator {
   // Runs one law for the particles listed in `active` (slot indices into `b`), advancing
   // `step_counter` (the action's step index, which keys the random streams). On return `active`
   // holds the particles still running (empty after a convergence-triggered law) and `ledger`
-  // has the steps each particle spent. `linearize_at_estimate` makes the filter linearize at
-  // particle slot 0's estimate instead of the nominal (the single-robot validation's real EKF).
+  // has the steps each particle spent. The filter covariance is the belief's: per particle when
+  // `b` carries one per particle (linearized at each particle's own estimate), else shared.
   // Returns the number of particle-steps simulated.
   std::uint64_t run(BeliefParticles& b, const LawPhase& phase, const RandomStream& process_noise,
                     const RandomStream& measurement_noise, std::uint64_t& step_counter,
                     std::vector<std::uint32_t>& active, ParticleLedger& ledger,
-                    std::uint64_t* timeouts, bool linearize_at_estimate = false) const;
+                    std::uint64_t* timeouts) const;
 
   const RobotDynamics& dynamics() const { return dyn_; }
   const CollisionMap& collision() const { return coll_; }

@@ -24,6 +24,11 @@ namespace {
 // Stream codes: the `action` part of a (seed, j, i, action) stream key.
 enum StreamCode : std::uint32_t { kOn = 1, kOff = 2, kSbo = 3, kBelief = 5, kResample = 6 };
 
+// The extended filter's covariance depends on the state only for the unicycle and rover.
+bool per_particle_covariance(const Scenario& sc) {
+  return sc.covariance == CovarianceModel::per_particle && sc.model != RobotModel::linear2d;
+}
+
 class DiagonalBuilder {
  public:
   DiagonalBuilder(const Scenario& sc, const SimulationSetup& setup, std::uint64_t particles,
@@ -153,11 +158,13 @@ class DiagonalBuilder {
         std::fill(b.xh[d].begin(), b.xh[d].end(), setup_.chain.initial[d]);
       }
       b.P = Cov::Zero(dim, dim);
+      if (per_particle_covariance(sc_)) b.set_per_particle_covariance(b.P);
       b.nominal = setup_.chain.initial;
       return b;
     }
     const NominalLaw& law = setup_.chain.law(j);
     b.P = law.q;
+    if (per_particle_covariance(sc_)) b.set_per_particle_covariance(b.P);
     b.nominal = law.belief_mean;
     // A square root of Q_j that also works when Q_j is singular (zero noise).
     const Eigen::SelfAdjointEigenSolver<Cov> es(law.q);
@@ -241,7 +248,8 @@ std::size_t default_memory_cap_bytes() { return physical_memory_bytes() / 2; }
 
 std::size_t estimate_build_memory_bytes(const Scenario& sc, std::uint64_t particles, unsigned threads) {
   const int n = sc.waypoint_count();
-  const std::size_t per_particle = 3 * BeliefParticles::bytes_for(sc.state_dim(), 1) + 4 * 3 + 1 + 4;
+  const std::size_t per_particle =
+      3 * BeliefParticles::bytes_for(sc.state_dim(), 1, per_particle_covariance(sc)) + 4 * 3 + 1 + 4;
   const std::size_t states = static_cast<std::size_t>(n + 1) * static_cast<std::size_t>(n + 2) / 2 + 3;
   return static_cast<std::size_t>(threads) * per_particle * particles + states * 400;
 }

@@ -31,6 +31,12 @@ void resample(BeliefParticles& b, const std::vector<std::uint32_t>& survivors, s
     b.x[d] = std::move(nx);
     b.xh[d] = std::move(nxh);
   }
+  if (b.per_particle_covariance())
+    for (auto& e : b.p) {
+      std::vector<double> ne(n);
+      for (std::size_t m = 0; m < n; ++m) ne[m] = e[survivors[idx[m]]];
+      e = std::move(ne);
+    }
 }
 
 }  // namespace tradeoff

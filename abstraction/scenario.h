@@ -13,6 +13,13 @@ namespace tradeoff {
 enum class RobotModel { unicycle, linear2d, rover };
 const char* robot_model_name(RobotModel m);
 
+// How the abstraction keeps the extended filter's covariance (unicycle, rover): per particle,
+// linearized at each particle's own estimate as the robot's filter is, or one matrix per belief
+// propagated along the noise-free nominal (cheaper; the gain then differs from the robot's).
+// For linear2d P does not depend on the state, and both are the same.
+enum class CovarianceModel { per_particle, shared };
+const char* covariance_model_name(CovarianceModel m);
+
 struct Point2 {
   double x_m = 0.0;
   double y_m = 0.0;
@@ -76,6 +83,7 @@ struct Scenario {
   double base_power_w = 42.0;  // drawn all the time; localization adds its bracket on top
   std::uint64_t particles = 10000;
   std::uint64_t seed = 1;
+  CovarianceModel covariance = CovarianceModel::per_particle;
   std::vector<std::string> objectives;  // names as in pareto.csv: E_energy, P_coll, P_targ, ...
 
   int state_dim() const { return model == RobotModel::linear2d ? 2 : 4; }

@@ -25,6 +25,14 @@ const char* robot_model_name(RobotModel m) {
   return "?";
 }
 
+const char* covariance_model_name(CovarianceModel m) {
+  switch (m) {
+    case CovarianceModel::per_particle: return "per-particle";
+    case CovarianceModel::shared: return "shared";
+  }
+  return "?";
+}
+
 namespace {
 
 // FNV-1a over the file's bytes: a stable fingerprint for provenance, not a security hash.
@@ -278,7 +286,7 @@ Scenario Loader::load(const YAML::Node& root) const {
   if (!pw["base_w"].IsDefined()) fail(pw, "power.base_w", "missing (required)");
 
   if (const YAML::Node ab = root["abstraction"]; ab.IsDefined()) {
-    check_keys(ab, "abstraction", {"particles", "seed"});
+    check_keys(ab, "abstraction", {"particles", "seed", "covariance"});
     if (ab["particles"].IsDefined()) sc.particles = count(ab["particles"], "abstraction.particles", 0xffffffffull);
     if (ab["seed"].IsDefined()) {
       const YAML::Node s = ab["seed"];
@@ -286,6 +294,12 @@ Scenario Loader::load(const YAML::Node& root) const {
           s.Scalar().size() > 19)
         fail(s, "abstraction.seed", "expected a non-negative integer below 10^19");
       sc.seed = std::stoull(s.Scalar());
+    }
+    if (ab["covariance"].IsDefined()) {
+      const std::string c = string(ab["covariance"], "abstraction.covariance");
+      if (c == "per-particle") sc.covariance = CovarianceModel::per_particle;
+      else if (c == "shared") sc.covariance = CovarianceModel::shared;
+      else fail(ab["covariance"], "abstraction.covariance", "expected per-particle or shared; got '" + c + "'");
     }
   }
 

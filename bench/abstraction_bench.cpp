@@ -17,8 +17,9 @@ std::string scenario_path(const std::string& name) {
   return std::string(TRADEOFF_SOURCE_DIR) + "/scenarios/" + name + ".yaml";
 }
 
-// One time-triggered law (odometry only) on N particles from B~_0, repeated.
-void kernel(benchmark::State& state, const std::string& scenario) {
+// One time-triggered law (odometry only) on N particles from B~_0, repeated; with one covariance
+// per particle (the unicycle's and rover's default) or one shared along the nominal.
+void kernel(benchmark::State& state, const std::string& scenario, bool per_particle_covariance) {
   const Scenario sc = load_scenario(scenario_path(scenario));
   const SimulationSetup setup(sc);
   const std::size_t n = static_cast<std::size_t>(state.range(0));
@@ -32,6 +33,7 @@ void kernel(benchmark::State& state, const std::string& scenario) {
       std::fill(b.xh[d].begin(), b.xh[d].end(), setup.chain.initial[d]);
     }
     b.P = Cov::Zero(dim, dim);
+    if (per_particle_covariance) b.set_per_particle_covariance(b.P);
     b.nominal = setup.chain.initial;
     std::vector<std::uint32_t> active(n);
     for (std::size_t p = 0; p < n; ++p) active[p] = static_cast<std::uint32_t>(p);
@@ -67,9 +69,11 @@ void build(benchmark::State& state, const std::string& scenario) {
   state.counters["build_s"] = stats.build_time_s;
 }
 
-BENCHMARK_CAPTURE(kernel, unicycle, std::string("tiny"))->Arg(10000)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(kernel, rover, std::string("rover-room"))->Arg(10000)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(kernel, linear2d, std::string("hardware-ipc"))->Arg(10000)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(kernel, unicycle_per_particle, std::string("tiny"), true)->Arg(10000)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(kernel, unicycle_shared, std::string("tiny"), false)->Arg(10000)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(kernel, rover_per_particle, std::string("rover"), true)->Arg(10000)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(kernel, rover_shared, std::string("rover"), false)->Arg(10000)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(kernel, linear2d, std::string("hardware-ipc"), false)->Arg(10000)->Unit(benchmark::kMillisecond);
 
 #define TRADEOFF_BUILD_BENCH(label, file)                                                   \
   BENCHMARK_CAPTURE(build, label, std::string(file))                                       \
@@ -78,7 +82,7 @@ TRADEOFF_BUILD_BENCH(tiny, "tiny");
 TRADEOFF_BUILD_BENCH(unicycle_open, "unicycle-open");
 TRADEOFF_BUILD_BENCH(unicycle_narrow, "unicycle-narrow");
 TRADEOFF_BUILD_BENCH(unicycle_winding, "unicycle-winding");
-TRADEOFF_BUILD_BENCH(rover_room, "rover-room");
+TRADEOFF_BUILD_BENCH(rover, "rover");
 TRADEOFF_BUILD_BENCH(hardware_ipc, "hardware-ipc");
 TRADEOFF_BUILD_BENCH(hardware_ipc2, "hardware-ipc2");
 

@@ -6,3 +6,4 @@ tradeoff_test(scenario_loader_test scenario_loader_test.cpp tradeoff_abstraction
 tradeoff_test(mdp_builder_test mdp_builder_test.cpp tradeoff_abstraction)
 tradeoff_test(mdp_json_test mdp_json_test.cpp tradeoff_abstraction)
 tradeoff_test(robot_dynamics_test robot_dynamics_test.cpp tradeoff_abstraction)
+tradeoff_test(covariance_lanes_test covariance_lanes_test.cpp tradeoff_abstraction)

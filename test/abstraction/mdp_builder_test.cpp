@@ -109,6 +109,13 @@ TEST_F(BuiltFixture, TransitionsGoWhereTheDesignSays) {
 }
 
 TEST(MdpBuilder, IsIdenticalForAnyThreadCountAndRepeatedRuns) {
+  const Scenario shared = load_scenario_text(
+      scenario_yaml({{"abstraction", "{particles: 200, seed: 5, covariance: shared}"}}), "fixture.yaml");
+  std::ostringstream shared1, shared2;
+  write_mdp_json(build_mdp(shared, quiet(1)), shared1);
+  write_mdp_json(build_mdp(shared, quiet(2)), shared2);
+  EXPECT_EQ(shared1.str(), shared2.str());
+
   const Scenario sc = load_scenario_text(scenario_yaml({{"abstraction", "{particles: 200, seed: 5}"}}), "fixture.yaml");
   auto text = [&](unsigned threads) {
     std::ostringstream out;
@@ -125,6 +132,29 @@ TEST(MdpBuilder, IsIdenticalForAnyThreadCountAndRepeatedRuns) {
   std::ostringstream out;
   write_mdp_json(build_mdp(sc, other), out);
   EXPECT_NE(one, out.str()) << "a different seed must give different particles";
+  EXPECT_NE(one, shared1.str()) << "the unicycle's gain depends on where its filter is linearized";
+}
+
+// linear2d: P does not depend on the state, so one shared covariance is exactly every
+// particle's, and the setting changes nothing.
+TEST(MdpBuilder, CovarianceSettingIsANoOpForTheLinearModel) {
+  auto mdp_text = [](const std::string& covariance) {
+    const Scenario sc = load_scenario_text(
+        scenario_yaml({{"model", "linear2d"}, {"initial_state", "[1.0, 1.0]"},
+                       {"controller", "{eps_mean_m: 0.05, eps_var: 1.0e-4, timeout_s: 60, reach_radius_m: 0.1}"},
+                       {"abstraction", "{particles: 100, seed: 2, covariance: " + covariance + "}"}}),
+        "fixture.yaml");
+    std::ostringstream out;
+    write_mdp_json(build_mdp(sc, quiet(1)), out);
+    return out.str();
+  };
+  const std::string shared = mdp_text("shared"), own = mdp_text("per-particle");
+  // Only the scenario hash (the file's bytes) may differ.
+  auto without_hash = [](std::string s) {
+    const auto at = s.find("\"scenario_hash\"");
+    return at == std::string::npos ? s : s.substr(0, at) + s.substr(s.find('\n', at));
+  };
+  EXPECT_EQ(without_hash(shared), without_hash(own));
 }
 
 // Zero noise: the closed loop is deterministic, so every probability is 0 or 1 as the geometry

@@ -50,5 +50,23 @@ TEST(SystematicResampling, CopiesTheSurvivorsStates) {
   }
 }
 
+// A particle's own covariance travels with it.
+TEST(SystematicResampling, CopiesPerParticleCovariances) {
+  BeliefParticles b;
+  b.resize(4, 5);
+  b.set_per_particle_covariance(Cov::Zero(4, 4));
+  for (int p = 0; p < 5; ++p) {
+    b.x[0][p] = p;
+    for (int e = 0; e < kCovEntries; ++e) b.p[e][p] = 100 * p + e;
+  }
+  resample(b, {0, 2, 4}, 7, 0.3);
+  ASSERT_EQ(b.size(), 7u);
+  for (int e = 0; e < kCovEntries; ++e) ASSERT_EQ(b.p[e].size(), 7u);
+  for (std::size_t m = 0; m < 7; ++m) {
+    EXPECT_TRUE(b.x[0][m] == 0 || b.x[0][m] == 2 || b.x[0][m] == 4);
+    for (int e = 0; e < kCovEntries; ++e) EXPECT_EQ(b.p[e][m], 100 * b.x[0][m] + e);
+  }
+}
+
 }  // namespace
 }  // namespace tradeoff

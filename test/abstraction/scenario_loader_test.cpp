@@ -21,6 +21,15 @@ TEST(ScenarioLoader, ReadsTheFixture) {
   EXPECT_EQ(sc.particles, 200u);
   EXPECT_EQ(sc.objectives.size(), 3u);
   EXPECT_EQ(sc.source_hash.size(), 16u);
+  EXPECT_EQ(sc.covariance, CovarianceModel::per_particle);
+}
+
+TEST(ScenarioLoader, ReadsTheCovarianceModel) {
+  const Scenario sc = load_scenario_text(scenario_yaml({{"abstraction", "{covariance: shared}"}}), "f.yaml");
+  EXPECT_EQ(sc.covariance, CovarianceModel::shared);
+  EXPECT_STREQ(covariance_model_name(sc.covariance), "shared");
+  EXPECT_EQ(load_scenario_text(scenario_yaml({{"abstraction", "{covariance: per-particle}"}}), "f.yaml").covariance,
+            CovarianceModel::per_particle);
 }
 
 TEST(ScenarioLoader, LoadsEveryShippedScenario) {

@@ -130,6 +130,10 @@
   args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
   exit: 2
   stderr: [scenario.yaml, ':28:', abstraction.seed, expected a non-negative integer]
+- name: yaml-unknown-covariance
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [scenario.yaml, ':28:', abstraction.covariance, 'expected per-particle or shared; got ''per_particle''']
 - name: yaml-objective-unknown
   args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
   exit: 2

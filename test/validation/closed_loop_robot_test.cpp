@@ -136,8 +136,8 @@ TEST(ClosedLoopRobot, HalfPlaneCollisionMatchesTheClosedForm) {
   EXPECT_EQ(r.duration_s.half_width(), 0.0);
 }
 
-// The validation's scalar loop is the abstraction's LawSimulator for one robot whose filter is
-// linearized at its own estimate: same streams, same steps, same end state.
+// The validation's scalar loop is the abstraction's LawSimulator for one particle with its own
+// covariance (the filter linearized at its own estimate): same streams, same steps, same end.
 TEST(ClosedLoopRobot, OneOnLawEqualsTheLawSimulatorWithOneSlot) {
   const Scenario sc = load_scenario_text(
       scenario_yaml({{"waypoints", "[[2.0, 1.6]]"}, {"target", "[[1.5, 1.0], [2.5, 1.0], [2.5, 2.0], [1.5, 2.0]]"},
@@ -154,6 +154,7 @@ TEST(ClosedLoopRobot, OneOnLawEqualsTheLawSimulatorWithOneSlot) {
     b.resize(setup.dynamics.dim(), 1);
     for (int d = 0; d < b.dim; ++d) b.x[d][0] = b.xh[d][0] = setup.chain.initial[d];
     b.P = Cov::Zero(b.dim, b.dim);
+    b.set_per_particle_covariance(b.P);
     b.nominal = setup.chain.initial;
     LawPhase ph;
     ph.law = 1;
@@ -168,7 +169,7 @@ TEST(ClosedLoopRobot, OneOnLawEqualsTheLawSimulatorWithOneSlot) {
     ParticleLedger ledger;
     ledger.reset(1);
     std::uint64_t step = 0, timeouts = 0;
-    setup.simulator.run(b, ph, proc, meas, step, active, ledger, &timeouts, true);
+    setup.simulator.run(b, ph, proc, meas, step, active, ledger, &timeouts);
     EXPECT_EQ(out.steps_total, ledger.steps_total[0]) << "run " << run;
     EXPECT_EQ(out.collided, ledger.collided[0] != 0) << "run " << run;
     EXPECT_EQ(out.timeouts, timeouts) << "run " << run;

@@ -1,0 +1,210 @@
+// The per-particle extended filter against the textbook one (Eigen products and the LLT-based
+// update of kalman_filter.h), lane by lane, and the particle kernel with per-particle covariances
+// against the same particles simulated one at a time.
+#include "abstraction/covariance_lanes.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "abstraction/kalman_filter.h"
+#include "abstraction/scenario_loader.h"
+#include "abstraction/simulation_setup.h"
+#include "scenario_fixtures.h"
+
+namespace tradeoff {
+namespace {
+
+using testing::scenario_yaml;
+
+// n lanes of random symmetric positive definite covariances, estimates and true states.
+struct RandomLanes {
+  std::size_t n;
+  std::array<std::vector<double>, kCovEntries> p;
+  std::array<std::vector<double>, 4> x, xh, z;
+  std::vector<double> run;
+  explicit RandomLanes(std::size_t lanes, unsigned seed) : n(lanes), run(lanes, 1.0) {
+    std::mt19937_64 gen(seed);
+    std::normal_distribution<double> normal;
+    for (auto& e : p) e.resize(n);
+    for (int d = 0; d < 4; ++d) {
+      x[d].resize(n);
+      xh[d].resize(n);
+      z[d].resize(n);
+    }
+    for (std::size_t l = 0; l < n; ++l) {
+      Eigen::Matrix4d a;
+      for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) a(r, c) = 0.05 * normal(gen);
+      set(l, a * a.transpose() + 1e-4 * Eigen::Matrix4d::Identity());
+      for (int d = 0; d < 4; ++d) {
+        xh[d][l] = normal(gen);
+        x[d][l] = xh[d][l] + 0.1 * normal(gen);
+        z[d][l] = normal(gen);
+      }
+    }
+  }
+  Cov get(std::size_t l) const {
+    Cov c(4, 4);
+    for (int r = 0; r < 4; ++r)
+      for (int s = 0; s < 4; ++s) c(r, s) = p[cov_entry(r, s)][l];
+    return c;
+  }
+  void set(std::size_t l, const Cov& c) {
+    for (int r = 0; r < 4; ++r)
+      for (int s = r; s < 4; ++s) p[cov_entry(r, s)][l] = c(r, s);
+  }
+  std::array<double*, kCovEntries> ptrs() {
+    std::array<double*, kCovEntries> q;
+    for (int k = 0; k < kCovEntries; ++k) q[k] = p[k].data();
+    return q;
+  }
+};
+
+RobotDynamics unicycle() {
+  static const Scenario sc = load_scenario_text(scenario_yaml(), "fixture.yaml");
+  return RobotDynamics(sc);
+}
+
+TEST(CovarianceLanes, EntryIndexCoversTheUpperTriangleOnce) {
+  std::vector<int> seen(kCovEntries, 0);
+  for (int r = 0; r < 4; ++r)
+    for (int c = r; c < 4; ++c) ++seen[static_cast<std::size_t>(cov_entry(r, c))];
+  for (int k = 0; k < kCovEntries; ++k) EXPECT_EQ(seen[static_cast<std::size_t>(k)], 1) << k;
+  EXPECT_EQ(cov_entry(3, 1), cov_entry(1, 3));
+}
+
+TEST(CovarianceLanes, PredictionIsFPFtPlusQAtEachLanesOwnEstimate) {
+  const RobotDynamics dyn = unicycle();
+  RandomLanes L(37, 1);
+  const std::vector<Cov> before = [&] {
+    std::vector<Cov> v;
+    for (std::size_t l = 0; l < L.n; ++l) v.push_back(L.get(l));
+    return v;
+  }();
+  L.run[5] = 0.0;  // a frozen lane keeps its covariance
+  auto p = L.ptrs();
+  predict_covariance_lanes(L.n, L.xh[2].data(), L.xh[3].data(), p.data(), L.run.data(), dyn.dt_s(),
+                           dyn.process_covariance()(0, 0));
+  for (std::size_t l = 0; l < L.n; ++l) {
+    Cov expected = before[l];
+    if (l != 5) {
+      const double est[4] = {L.xh[0][l], L.xh[1][l], L.xh[2][l], L.xh[3][l]};
+      covariance_predict(expected, dyn.transition_jacobian(est), dyn.process_covariance());
+    }
+    EXPECT_LT((L.get(l) - expected).cwiseAbs().maxCoeff(), 1e-14) << "lane " << l;
+  }
+}
+
+TEST(CovarianceLanes, UpdateIsTheKalmanGainAndPosterior) {
+  for (const double sigma : {0.2, 0.03, 1e-3}) {
+    RandomLanes L(29, 2);
+    L.run[3] = 0.0;
+    RandomLanes ref = L;
+    auto p = L.ptrs();
+    double* e[4] = {L.xh[0].data(), L.xh[1].data(), L.xh[2].data(), L.xh[3].data()};
+    const double* x[4] = {L.x[0].data(), L.x[1].data(), L.x[2].data(), L.x[3].data()};
+    const double* z[4] = {L.z[0].data(), L.z[1].data(), L.z[2].data(), L.z[3].data()};
+    update_covariance_lanes(L.n, e, x, z, p.data(), L.run.data(), sigma);
+    for (std::size_t l = 0; l < L.n; ++l) {
+      Cov P = ref.get(l);
+      // The reference's (I - K) P cancels to about 1e-16 of the prior, so compare on that scale.
+      const double scale = P.cwiseAbs().maxCoeff();
+      Eigen::Vector4d xh(ref.xh[0][l], ref.xh[1][l], ref.xh[2][l], ref.xh[3][l]);
+      if (l != 3) {
+        const Cov K = covariance_update(P, sigma);
+        Eigen::Vector4d innov;
+        for (int d = 0; d < 4; ++d) innov[d] = ref.x[d][l] + sigma * ref.z[d][l] - ref.xh[d][l];
+        xh += K * innov;
+      }
+      EXPECT_LT((L.get(l) - P).cwiseAbs().maxCoeff(), 1e-12 * scale) << "lane " << l << " sigma " << sigma;
+      for (int d = 0; d < 4; ++d) EXPECT_NEAR(L.xh[d][l], xh[d], 1e-12) << "lane " << l << " d " << d;
+    }
+  }
+}
+
+TEST(CovarianceLanes, ExactMeasurementIsTakenAsIs) {
+  RandomLanes L(9, 3);
+  auto p = L.ptrs();
+  double* e[4] = {L.xh[0].data(), L.xh[1].data(), L.xh[2].data(), L.xh[3].data()};
+  const double* x[4] = {L.x[0].data(), L.x[1].data(), L.x[2].data(), L.x[3].data()};
+  const double* z[4] = {L.z[0].data(), L.z[1].data(), L.z[2].data(), L.z[3].data()};
+  update_covariance_lanes(L.n, e, x, z, p.data(), L.run.data(), 0.0);
+  for (std::size_t l = 0; l < L.n; ++l) {
+    EXPECT_EQ(L.get(l).cwiseAbs().maxCoeff(), 0.0);
+    for (int d = 0; d < 4; ++d) EXPECT_EQ(L.xh[d][l], L.x[d][l]);
+  }
+}
+
+TEST(CovarianceLanes, TriggerNeedsBothConditionsAndARunningLane) {
+  const Cov q = 1e-3 * Cov::Identity(4, 4);
+  RandomLanes L(4, 4);
+  for (std::size_t l = 0; l < 4; ++l) L.set(l, q);
+  L.xh[0] = {1.0, 1.0, 1.3, 1.0};  // lane 2 is 0.3 m from the waypoint (1, 1)
+  L.xh[1] = {1.0, 1.0, 1.0, 1.0};
+  Cov off = q;
+  off(0, 3) = off(3, 0) = q(0, 0) + 2e-4;  // lane 1: one entry 2e-4 from Q
+  L.set(1, off);
+  L.run[3] = 0.0;
+  std::vector<unsigned char> stop(4, 7);
+  auto p = L.ptrs();
+  const std::size_t k = trigger_lanes(4, L.xh[0].data(), L.xh[1].data(), p.data(), L.run.data(), q, 1e-4,
+                                      1.0, 1.0, 0.05 * 0.05, stop.data());
+  EXPECT_EQ(k, 1u);
+  EXPECT_EQ(std::vector<unsigned char>(stop), (std::vector<unsigned char>{1, 0, 0, 0}));
+}
+
+// A lane's arithmetic is its own: 41 particles in one call give, bit for bit, what each particle
+// gives alone (lane compaction, padding and vector width do not matter).
+TEST(CovarianceLanes, KernelGivesEachParticleWhatItGetsAlone) {
+  const Scenario sc = load_scenario_text(scenario_yaml(), "fixture.yaml");
+  const SimulationSetup setup(sc);
+  const std::size_t n = 41;
+  auto belief = [&](std::size_t size) {
+    BeliefParticles b;
+    b.resize(4, size);
+    b.P = setup.chain.law(1).q;
+    b.set_per_particle_covariance(b.P);
+    b.nominal = setup.chain.law(1).belief_mean;
+    return b;
+  };
+  BeliefParticles all = belief(n);
+  std::mt19937_64 gen(5);
+  std::normal_distribution<double> normal;
+  for (std::size_t k = 0; k < n; ++k)
+    for (int d = 0; d < 4; ++d) {
+      all.xh[d][k] = setup.chain.law(1).belief_mean[static_cast<std::size_t>(d)];
+      all.x[d][k] = all.xh[d][k] + 0.02 * normal(gen);
+    }
+  const BeliefParticles start = all;
+  LawPhase ph;
+  ph.law = 2;
+  ph.wx = sc.waypoints[1].x_m;
+  ph.wy = sc.waypoints[1].y_m;
+  ph.on_after_steps = 0;
+  ph.q_target = &setup.chain.law(2).q;
+  const RandomStream proc(StreamKey{9, 1, 1, 1}, StreamPurpose::process);
+  const RandomStream meas(StreamKey{9, 1, 1, 1}, StreamPurpose::measurement);
+  std::vector<std::uint32_t> active(n);
+  for (std::size_t k = 0; k < n; ++k) active[k] = static_cast<std::uint32_t>(k);
+  ParticleLedger ledger;
+  ledger.reset(n);
+  std::uint64_t step = 0;
+  setup.simulator.run(all, ph, proc, meas, step, active, ledger, nullptr);
+  for (std::size_t k = 0; k < n; ++k) {
+    // The same particle in the same slot (its random numbers are keyed by slot), alone.
+    BeliefParticles one = start;
+    std::vector<std::uint32_t> only = {static_cast<std::uint32_t>(k)};
+    ParticleLedger lk;
+    lk.reset(n);
+    std::uint64_t s = 0;
+    setup.simulator.run(one, ph, proc, meas, s, only, lk, nullptr);
+    EXPECT_EQ(lk.steps_total[k], ledger.steps_total[k]) << "particle " << k;
+    EXPECT_EQ(lk.collided[k], ledger.collided[k]) << "particle " << k;
+    for (int d = 0; d < 4; ++d) EXPECT_EQ(one.xh[d][k], all.xh[d][k]) << "particle " << k;
+    for (int e = 0; e < kCovEntries; ++e) EXPECT_EQ(one.p[e][k], all.p[e][k]) << "particle " << k;
+  }
+}
+
+}  // namespace
+}  // namespace tradeoff
