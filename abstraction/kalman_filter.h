@@ -1,6 +1,7 @@
-// The Kalman filter's covariance side, shared by every particle of a belief (DESIGN.md: for
-// linear2d P does not depend on the measurements; for the unicycle/rover it is propagated along
-// the noise-free nominal). Measurements are z = x + v, v ~ N(0, sigma^2 I), so H = I.
+// The Kalman filter's covariance side for one matrix: a belief's shared covariance (linear2d,
+// or `abstraction.covariance: shared`), the closed-loop robot's own filter and the nominal chain's
+// Q_i. Measurements are z = x + v, v ~ N(0, sigma^2 I), so H = I. The per-particle version of the
+// same filter is abstraction/covariance_lanes.h.
 #pragma once
 
 #include "abstraction/robot_dynamics.h"

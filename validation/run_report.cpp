@@ -60,8 +60,11 @@ std::string run_report_markdown(const RunReportInput& in) {
   s += fmt::format("# Trade-off analysis: {}\n\n", sc.name);
   s += fmt::format("- scenario `{}` (model {}, hash {}), {} waypoints\n", sc.name, robot_model_name(sc.model),
                    sc.source_hash, sc.waypoint_count());
-  s += fmt::format("- MDP: {} states, {} state-action pairs, {} particles per belief, seed {}, {} on-law timeouts\n",
-                   mdp.state_count(), mdp.choice_count(), mdp.particles(), mdp.provenance().seed,
+  // The linear model's covariance is the same either way, so the setting is named only where it acts.
+  const std::string covariance =
+      sc.model == RobotModel::linear2d ? "" : fmt::format(", {} filter covariance", covariance_model_name(sc.covariance));
+  s += fmt::format("- MDP: {} states, {} state-action pairs, {} particles per belief, seed {}{}, {} on-law timeouts\n",
+                   mdp.state_count(), mdp.choice_count(), mdp.particles(), mdp.provenance().seed, covariance,
                    mdp.provenance().timeouts);
   std::string objs;
   for (Objective o : rep.front.objectives) objs += (objs.empty() ? "" : ", ") + std::string(objective_name(o));
