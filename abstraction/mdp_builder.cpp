@@ -22,7 +22,7 @@ namespace tradeoff {
 namespace {
 
 // Stream codes: the `action` part of a (seed, j, i, action) stream key.
-enum StreamCode : std::uint32_t { kOn = 1, kOff = 2, kSbo = 3, kBelief = 5, kResample = 6 };
+enum StreamCode : std::uint32_t { kOn = 1, kOff = 2, kSbo = 3, kBelief = 5, kResample = 6, kChain = 7 };
 
 // The extended filter's covariance depends on the state only for the unicycle and rover.
 bool per_particle_covariance(const Scenario& sc) {
@@ -40,7 +40,7 @@ class DiagonalBuilder {
              std::atomic<std::uint64_t>& timeouts, Progress* progress) const {
     const int n = sc_.waypoint_count();
     const std::size_t N = n_particles_;
-    BeliefParticles b = initial_belief(j);
+    BeliefParticles b = chain_.empty() ? initial_belief(j) : chain_[static_cast<std::size_t>(j)];
     std::uint64_t reached = N;
     ParticleLedger ledger;
     std::uint64_t steps = 0, timeouts_here = 0;
@@ -111,6 +111,46 @@ class DiagonalBuilder {
           resample(b, active, N, u);
         }
       }
+    }
+    particle_steps += steps;
+    timeouts += timeouts_here;
+  }
+
+  // B~_0 .. B~_n as the on-chain: B~_{i+1} is where the on-law from B~_i leaves its surviving
+  // particles (true state, estimate, covariance), resampled to N: what a robot carries into
+  // s_{i+1}^{i+1} after localization has converged, instead of the nominal estimate with N(0, Q)
+  // around it. The on-law uses the on-action's own streams, so diagonal i's `on` choice is
+  // exactly this simulation. Sequential in i.
+  void build_chain(std::atomic<std::uint64_t>& particle_steps, std::atomic<std::uint64_t>& timeouts) {
+    const int n = sc_.waypoint_count();
+    const std::size_t N = n_particles_;
+    chain_.clear();
+    chain_.push_back(initial_belief(0));
+    std::uint64_t steps = 0, timeouts_here = 0;
+    for (int i = 0; i < n; ++i) {
+      BeliefParticles c = chain_.back();
+      std::vector<std::uint32_t> active = all_slots(N);
+      ParticleLedger ledger;
+      ledger.reset(N);
+      std::uint64_t step_counter = 0;
+      LawPhase ph = phase(i + 1);
+      ph.on_after_steps = 0;
+      steps += setup_.simulator.run(c, ph, stream(i, i, kOn, StreamPurpose::process),
+                                    stream(i, i, kOn, StreamPurpose::measurement), step_counter, active,
+                                    ledger, &timeouts_here);
+      std::vector<std::uint32_t> alive;
+      for (std::size_t p = 0; p < N; ++p)
+        if (!ledger.collided[p]) alive.push_back(static_cast<std::uint32_t>(p));
+      if (alive.empty()) {  // nothing survives: fall back to the nominal belief
+        chain_.push_back(initial_belief(i + 1));
+        continue;
+      }
+      resample(c, alive, N, stream(i + 1, i + 1, kChain, StreamPurpose::resample).uniform(0, 0));
+      const NominalLaw& law = setup_.chain.law(i + 1);
+      c.P = law.q;
+      c.nominal = law.belief_mean;
+      c.steps_since_measurement = 0;  // the trigger fires on a measurement
+      chain_.push_back(std::move(c));
     }
     particle_steps += steps;
     timeouts += timeouts_here;
@@ -240,6 +280,7 @@ class DiagonalBuilder {
   const SimulationSetup& setup_;
   std::uint64_t n_particles_;
   std::uint64_t seed_;
+  std::vector<BeliefParticles> chain_;  // B~_j from the on-chain; empty: the nominal beliefs
 };
 
 }  // namespace
@@ -251,7 +292,12 @@ std::size_t estimate_build_memory_bytes(const Scenario& sc, std::uint64_t partic
   const std::size_t per_particle =
       3 * BeliefParticles::bytes_for(sc.state_dim(), 1, per_particle_covariance(sc)) + 4 * 3 + 1 + 4;
   const std::size_t states = static_cast<std::size_t>(n + 1) * static_cast<std::size_t>(n + 2) / 2 + 3;
-  return static_cast<std::size_t>(threads) * per_particle * particles + states * 400;
+  // The on-chain keeps B~_0 .. B~_n for the whole build.
+  const std::size_t chain = sc.belief == BeliefModel::on_chain
+                                ? static_cast<std::size_t>(n + 1) *
+                                      BeliefParticles::bytes_for(sc.state_dim(), 1, per_particle_covariance(sc))
+                                : 0;
+  return (static_cast<std::size_t>(threads) * per_particle + chain) * particles + states * 400;
 }
 
 void check_build_memory(const Scenario& sc, const BuildOptions& options) {
@@ -285,9 +331,10 @@ TriangularMdp build_mdp(const Scenario& sc, const BuildOptions& options, BuildSt
   prov.tool_version = TRADEOFF_VERSION;
   for (const NominalLaw& law : setup.chain.laws) prov.law_duration_s.push_back(law.delta_steps * sc.dt_s);
 
-  const DiagonalBuilder builder(sc, setup, N, seed);
+  DiagonalBuilder builder(sc, setup, N, seed);
   std::atomic<int> next{0};
   std::atomic<std::uint64_t> particle_steps{0}, timeouts{0};
+  if (sc.belief == BeliefModel::on_chain) builder.build_chain(particle_steps, timeouts);
   const std::size_t decision_states = static_cast<std::size_t>(n + 1) * static_cast<std::size_t>(n + 2) / 2;
   Progress::set_enabled(options.show_progress);
   Progress progress("abstraction: states built", decision_states, "states");

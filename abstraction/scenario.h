@@ -20,6 +20,12 @@ const char* robot_model_name(RobotModel m);
 enum class CovarianceModel { per_particle, shared };
 const char* covariance_model_name(CovarianceModel m);
 
+// What the MDP's belief B~_i at s_i^i is: the nominal estimate with the true state around it
+// drawn from N(0, Q_i) (DESIGN), or the on-chain: where the on-law from B~_{i-1} leaves its
+// surviving particles, estimate errors, headings, speeds and covariances included.
+enum class BeliefModel { nominal, on_chain };
+const char* belief_model_name(BeliefModel m);
+
 struct Point2 {
   double x_m = 0.0;
   double y_m = 0.0;
@@ -84,6 +90,7 @@ struct Scenario {
   std::uint64_t particles = 10000;
   std::uint64_t seed = 1;
   CovarianceModel covariance = CovarianceModel::per_particle;
+  BeliefModel belief = BeliefModel::nominal;
   std::vector<std::string> objectives;  // names as in pareto.csv: E_energy, P_coll, P_targ, ...
 
   int state_dim() const { return model == RobotModel::linear2d ? 2 : 4; }

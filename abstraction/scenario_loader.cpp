@@ -25,6 +25,14 @@ const char* robot_model_name(RobotModel m) {
   return "?";
 }
 
+const char* belief_model_name(BeliefModel m) {
+  switch (m) {
+    case BeliefModel::nominal: return "nominal";
+    case BeliefModel::on_chain: return "on-chain";
+  }
+  return "?";
+}
+
 const char* covariance_model_name(CovarianceModel m) {
   switch (m) {
     case CovarianceModel::per_particle: return "per-particle";
@@ -286,7 +294,7 @@ Scenario Loader::load(const YAML::Node& root) const {
   if (!pw["base_w"].IsDefined()) fail(pw, "power.base_w", "missing (required)");
 
   if (const YAML::Node ab = root["abstraction"]; ab.IsDefined()) {
-    check_keys(ab, "abstraction", {"particles", "seed", "covariance"});
+    check_keys(ab, "abstraction", {"particles", "seed", "covariance", "belief"});
     if (ab["particles"].IsDefined()) sc.particles = count(ab["particles"], "abstraction.particles", 0xffffffffull);
     if (ab["seed"].IsDefined()) {
       const YAML::Node s = ab["seed"];
@@ -300,6 +308,12 @@ Scenario Loader::load(const YAML::Node& root) const {
       if (c == "per-particle") sc.covariance = CovarianceModel::per_particle;
       else if (c == "shared") sc.covariance = CovarianceModel::shared;
       else fail(ab["covariance"], "abstraction.covariance", "expected per-particle or shared; got '" + c + "'");
+    }
+    if (ab["belief"].IsDefined()) {
+      const std::string c = string(ab["belief"], "abstraction.belief");
+      if (c == "nominal") sc.belief = BeliefModel::nominal;
+      else if (c == "on-chain") sc.belief = BeliefModel::on_chain;
+      else fail(ab["belief"], "abstraction.belief", "expected nominal or on-chain; got '" + c + "'");
     }
   }
 

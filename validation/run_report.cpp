@@ -62,7 +62,8 @@ std::string run_report_markdown(const RunReportInput& in) {
                    sc.source_hash, sc.waypoint_count());
   // The linear model's covariance is the same either way, so the setting is named only where it acts.
   const std::string covariance =
-      sc.model == RobotModel::linear2d ? "" : fmt::format(", {} filter covariance", covariance_model_name(sc.covariance));
+      (sc.model == RobotModel::linear2d ? "" : fmt::format(", {} filter covariance", covariance_model_name(sc.covariance))) +
+      fmt::format(", {} beliefs", belief_model_name(sc.belief));
   s += fmt::format("- MDP: {} states, {} state-action pairs, {} particles per belief, seed {}{}, {} on-law timeouts\n",
                    mdp.state_count(), mdp.choice_count(), mdp.particles(), mdp.provenance().seed, covariance,
                    mdp.provenance().timeouts);

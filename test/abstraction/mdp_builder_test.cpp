@@ -183,6 +183,60 @@ TEST(MdpBuilder, ZeroNoiseGivesCertainOutcomes) {
   EXPECT_EQ(count_to(mdp.state(mdp.decision_state(n, 0)).choices[0], mdp.targ()), mdp.particles());
 }
 
+// Without noise the on-law from B~_i ends exactly where the nominal chain's trigger fired, so
+// the on-chain's beliefs are the nominal ones and the MDPs agree.
+TEST(MdpBuilder, ZeroNoiseOnChainIsTheNominalChain) {
+  auto build = [](const std::string& belief) {
+    Scenario sc = load_scenario_text(
+        scenario_yaml({{"abstraction", "{particles: 20, seed: 1, belief: " + belief + "}"}}), "fixture.yaml");
+    sc.sigma_w = 0.0;
+    sc.odometry.sigma = 0.0;
+    sc.localization.sigma = 0.0;
+    return build_mdp(sc, quiet());
+  };
+  const TriangularMdp nominal = build("nominal"), chain = build("on-chain");
+  ASSERT_EQ(nominal.states().size(), chain.states().size());
+  for (std::size_t k = 0; k < nominal.states().size(); ++k) {
+    const MdpState &a = nominal.states()[k], &b = chain.states()[k];
+    ASSERT_EQ(a.choices.size(), b.choices.size()) << "state " << k;
+    for (std::size_t c = 0; c < a.choices.size(); ++c) {
+      EXPECT_NEAR(a.choices[c].energy_j, b.choices[c].energy_j, 1e-9 * (1 + a.choices[c].energy_j)) << "state " << k;
+      ASSERT_EQ(a.choices[c].transitions.size(), b.choices[c].transitions.size());
+      for (std::size_t t = 0; t < a.choices[c].transitions.size(); ++t)
+        EXPECT_EQ(a.choices[c].transitions[t].count, b.choices[c].transitions[t].count);
+    }
+  }
+}
+
+// With noise the on-chain's B~_{i+1} is where the on-law from B~_i leaves its particles: the `on`
+// choice of s_i^i and every choice of diagonal 0 are the same simulation in both, the later
+// diagonals start elsewhere; and the build is the same for any thread count.
+TEST(MdpBuilder, OnChainChangesOnlyTheLaterDiagonalsAndIsThreadIndependent) {
+  auto build = [](const std::string& belief, unsigned threads) {
+    const Scenario sc = load_scenario_text(
+        scenario_yaml({{"abstraction", "{particles: 300, seed: 4, belief: " + belief + "}"}}), "fixture.yaml");
+    return build_mdp(sc, quiet(threads));
+  };
+  const TriangularMdp nominal = build("nominal", 1), chain = build("on-chain", 1);
+  std::ostringstream one, two;
+  write_mdp_json(chain, one);
+  write_mdp_json(build("on-chain", 2), two);
+  EXPECT_EQ(one.str(), two.str());
+  const int n = nominal.waypoints();
+  bool later_differs = false;
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= i; ++j) {
+      const MdpState &a = nominal.state(nominal.decision_state(i, j)), &b = chain.state(chain.decision_state(i, j));
+      ASSERT_EQ(a.choices.size(), b.choices.size());
+      for (std::size_t c = 0; c < a.choices.size(); ++c) {
+        const bool same = a.choices[c].energy_j == b.choices[c].energy_j;
+        if (j == 0) EXPECT_TRUE(same) << "s_" << i << "^0 " << action_name(a.choices[c].action);
+        if (j > 0 && !same) later_differs = true;
+      }
+    }
+  EXPECT_TRUE(later_differs) << "the on-chain must start the diagonals j > 0 from other particles";
+}
+
 TEST(MdpBuilder, ZeroNoiseThroughAWallCollidesSurelyAndLaterStatesAreUnreachable) {
   // The straight segment from waypoint 1 to waypoint 2 crosses the wall at x in [2.9, 3.1].
   Scenario sc = load_scenario_text(

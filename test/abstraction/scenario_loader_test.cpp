@@ -22,6 +22,13 @@ TEST(ScenarioLoader, ReadsTheFixture) {
   EXPECT_EQ(sc.objectives.size(), 3u);
   EXPECT_EQ(sc.source_hash.size(), 16u);
   EXPECT_EQ(sc.covariance, CovarianceModel::per_particle);
+  EXPECT_EQ(sc.belief, BeliefModel::nominal);
+}
+
+TEST(ScenarioLoader, ReadsTheBeliefModel) {
+  const Scenario sc = load_scenario_text(scenario_yaml({{"abstraction", "{belief: on-chain}"}}), "f.yaml");
+  EXPECT_EQ(sc.belief, BeliefModel::on_chain);
+  EXPECT_STREQ(belief_model_name(sc.belief), "on-chain");
 }
 
 TEST(ScenarioLoader, ReadsTheCovarianceModel) {

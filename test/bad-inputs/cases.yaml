@@ -134,6 +134,10 @@
   args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
   exit: 2
   stderr: [scenario.yaml, ':28:', abstraction.covariance, 'expected per-particle or shared; got ''per_particle''']
+- name: yaml-unknown-belief
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [scenario.yaml, ':28:', abstraction.belief, 'expected nominal or on-chain; got ''reset''']
 - name: yaml-objective-unknown
   args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
   exit: 2
