@@ -230,8 +230,11 @@ TEST(MdpBuilder, OnChainChangesOnlyTheLaterDiagonalsAndIsThreadIndependent) {
       ASSERT_EQ(a.choices.size(), b.choices.size());
       for (std::size_t c = 0; c < a.choices.size(); ++c) {
         const bool same = a.choices[c].energy_j == b.choices[c].energy_j;
-        if (j == 0) EXPECT_TRUE(same) << "s_" << i << "^0 " << action_name(a.choices[c].action);
-        if (j > 0 && !same) later_differs = true;
+        if (j == 0) {
+          EXPECT_TRUE(same) << "s_" << i << "^0 " << action_name(a.choices[c].action);
+        } else if (!same) {
+          later_differs = true;
+        }
       }
     }
   EXPECT_TRUE(later_differs) << "the on-chain must start the diagonals j > 0 from other particles";
