@@ -15,20 +15,19 @@ constexpr int E00 = cov_entry(0, 0), E01 = cov_entry(0, 1), E02 = cov_entry(0, 2
               E11 = cov_entry(1, 1), E12 = cov_entry(1, 2), E13 = cov_entry(1, 3), E22 = cov_entry(2, 2),
               E23 = cov_entry(2, 3), E33 = cov_entry(3, 3);
 
+// The ten entry arrays by name, so the algebra below reads like the matrices it stands for.
+struct CovEntries {
+  explicit CovEntries(CovLanes p)
+      : p00(p[E00]), p01(p[E01]), p02(p[E02]), p03(p[E03]), p11(p[E11]), p12(p[E12]), p13(p[E13]),
+        p22(p[E22]), p23(p[E23]), p33(p[E33]) {}
+  double *p00, *p01, *p02, *p03, *p11, *p12, *p13, *p22, *p23, *p33;
+};
+
 }  // namespace
 
 void predict_covariance_lanes(std::size_t n, const double* __restrict e2, const double* __restrict e3,
                               CovLanes p, const double* __restrict run, double dt_s, double q) {
-  double* __restrict p00 = p[E00];
-  double* __restrict p01 = p[E01];
-  double* __restrict p02 = p[E02];
-  double* __restrict p03 = p[E03];
-  double* __restrict p11 = p[E11];
-  double* __restrict p12 = p[E12];
-  double* __restrict p13 = p[E13];
-  double* __restrict p22 = p[E22];
-  double* __restrict p23 = p[E23];
-  double* __restrict p33 = p[E33];
+  const CovEntries P(p);
   // The entry pointers come from an array, where GCC does not trust __restrict: ivdep says the
   // lanes' arrays do not overlap.
 #pragma GCC ivdep
@@ -39,23 +38,23 @@ void predict_covariance_lanes(std::size_t n, const double* __restrict e2, const 
     // F rows 0 and 1: [1, 0, a, b] and [0, 1, f, g].
     const double a = c * dt_s, b = -v * s * dt_s, f = s * dt_s, g = v * c * dt_s;
     // Rows 0 and 1 of F P.
-    const double r00 = p00[l] + a * p02[l] + b * p03[l];
-    const double r01 = p01[l] + a * p12[l] + b * p13[l];
-    const double r02 = p02[l] + a * p22[l] + b * p23[l];
-    const double r03 = p03[l] + a * p23[l] + b * p33[l];
-    const double r11 = p11[l] + f * p12[l] + g * p13[l];
-    const double r12 = p12[l] + f * p22[l] + g * p23[l];
-    const double r13 = p13[l] + f * p23[l] + g * p33[l];
+    const double r00 = P.p00[l] + a * P.p02[l] + b * P.p03[l];
+    const double r01 = P.p01[l] + a * P.p12[l] + b * P.p13[l];
+    const double r02 = P.p02[l] + a * P.p22[l] + b * P.p23[l];
+    const double r03 = P.p03[l] + a * P.p23[l] + b * P.p33[l];
+    const double r11 = P.p11[l] + f * P.p12[l] + g * P.p13[l];
+    const double r12 = P.p12[l] + f * P.p22[l] + g * P.p23[l];
+    const double r13 = P.p13[l] + f * P.p23[l] + g * P.p33[l];
     // (F P) F^T; rows and columns 2 and 3 keep P's entries.
-    p00[l] += m * (r00 + a * r02 + b * r03 + q - p00[l]);
-    p01[l] += m * (r01 + f * r02 + g * r03 - p01[l]);
-    p02[l] += m * (r02 - p02[l]);
-    p03[l] += m * (r03 - p03[l]);
-    p11[l] += m * (r11 + f * r12 + g * r13 + q - p11[l]);
-    p12[l] += m * (r12 - p12[l]);
-    p13[l] += m * (r13 - p13[l]);
-    p22[l] += m * q;
-    p33[l] += m * q;
+    P.p00[l] += m * (r00 + a * r02 + b * r03 + q - P.p00[l]);
+    P.p01[l] += m * (r01 + f * r02 + g * r03 - P.p01[l]);
+    P.p02[l] += m * (r02 - P.p02[l]);
+    P.p03[l] += m * (r03 - P.p03[l]);
+    P.p11[l] += m * (r11 + f * r12 + g * r13 + q - P.p11[l]);
+    P.p12[l] += m * (r12 - P.p12[l]);
+    P.p13[l] += m * (r13 - P.p13[l]);
+    P.p22[l] += m * q;
+    P.p33[l] += m * q;
   }
 }
 
@@ -74,16 +73,7 @@ void update_covariance_lanes(std::size_t n, double* const* xh_in, const double* 
   const double* __restrict z1 = z_in[1];
   const double* __restrict z2 = z_in[2];
   const double* __restrict z3 = z_in[3];
-  double* __restrict p00 = p[E00];
-  double* __restrict p01 = p[E01];
-  double* __restrict p02 = p[E02];
-  double* __restrict p03 = p[E03];
-  double* __restrict p11 = p[E11];
-  double* __restrict p12 = p[E12];
-  double* __restrict p13 = p[E13];
-  double* __restrict p22 = p[E22];
-  double* __restrict p23 = p[E23];
-  double* __restrict p33 = p[E33];
+  const CovEntries P(p);
   if (sigma == 0.0) {  // an exact measurement: the filter takes it as it is
 #pragma GCC ivdep
     for (std::size_t l = 0; l < n; ++l) {
@@ -92,7 +82,7 @@ void update_covariance_lanes(std::size_t n, double* const* xh_in, const double* 
       e1[l] += m * (x1[l] - e1[l]);
       e2[l] += m * (x2[l] - e2[l]);
       e3[l] += m * (x3[l] - e3[l]);
-      for (double* __restrict e : {p00, p01, p02, p03, p11, p12, p13, p22, p23, p33}) e[l] -= m * e[l];
+      for (double* e : {P.p00, P.p01, P.p02, P.p03, P.p11, P.p12, P.p13, P.p22, P.p23, P.p33}) e[l] -= m * e[l];
     }
     return;
   }
@@ -100,8 +90,8 @@ void update_covariance_lanes(std::size_t n, double* const* xh_in, const double* 
 #pragma GCC ivdep
   for (std::size_t l = 0; l < n; ++l) {
     const double m = run[l];
-    const double a00 = p00[l], a01 = p01[l], a02 = p02[l], a03 = p03[l], a11 = p11[l], a12 = p12[l],
-                 a13 = p13[l], a22 = p22[l], a23 = p23[l], a33 = p33[l];
+    const double a00 = P.p00[l], a01 = P.p01[l], a02 = P.p02[l], a03 = P.p03[l], a11 = P.p11[l], a12 = P.p12[l],
+                 a13 = P.p13[l], a22 = P.p22[l], a23 = P.p23[l], a33 = P.p33[l];
     // S = P + r I = L L^T.
     const double l00 = std::sqrt(a00 + r), i0 = 1.0 / l00;
     const double l10 = a01 * i0, l20 = a02 * i0, l30 = a03 * i0;
@@ -134,16 +124,16 @@ void update_covariance_lanes(std::size_t n, double* const* xh_in, const double* 
     column(a01, a11, a12, a13, w01, w11, w21, w31);
     column(a02, a12, a22, a23, w02, w12, w22, w32);
     column(a03, a13, a23, a33, w03, w13, w23, w33);
-    p00[l] -= m * (w00 * w00 + w10 * w10 + w20 * w20 + w30 * w30);
-    p01[l] -= m * (w00 * w01 + w10 * w11 + w20 * w21 + w30 * w31);
-    p02[l] -= m * (w00 * w02 + w10 * w12 + w20 * w22 + w30 * w32);
-    p03[l] -= m * (w00 * w03 + w10 * w13 + w20 * w23 + w30 * w33);
-    p11[l] -= m * (w01 * w01 + w11 * w11 + w21 * w21 + w31 * w31);
-    p12[l] -= m * (w01 * w02 + w11 * w12 + w21 * w22 + w31 * w32);
-    p13[l] -= m * (w01 * w03 + w11 * w13 + w21 * w23 + w31 * w33);
-    p22[l] -= m * (w02 * w02 + w12 * w12 + w22 * w22 + w32 * w32);
-    p23[l] -= m * (w02 * w03 + w12 * w13 + w22 * w23 + w32 * w33);
-    p33[l] -= m * (w03 * w03 + w13 * w13 + w23 * w23 + w33 * w33);
+    P.p00[l] -= m * (w00 * w00 + w10 * w10 + w20 * w20 + w30 * w30);
+    P.p01[l] -= m * (w00 * w01 + w10 * w11 + w20 * w21 + w30 * w31);
+    P.p02[l] -= m * (w00 * w02 + w10 * w12 + w20 * w22 + w30 * w32);
+    P.p03[l] -= m * (w00 * w03 + w10 * w13 + w20 * w23 + w30 * w33);
+    P.p11[l] -= m * (w01 * w01 + w11 * w11 + w21 * w21 + w31 * w31);
+    P.p12[l] -= m * (w01 * w02 + w11 * w12 + w21 * w22 + w31 * w32);
+    P.p13[l] -= m * (w01 * w03 + w11 * w13 + w21 * w23 + w31 * w33);
+    P.p22[l] -= m * (w02 * w02 + w12 * w12 + w22 * w22 + w32 * w32);
+    P.p23[l] -= m * (w02 * w03 + w12 * w13 + w22 * w23 + w32 * w33);
+    P.p33[l] -= m * (w03 * w03 + w13 * w13 + w23 * w23 + w33 * w33);
   }
 }
 

@@ -186,6 +186,14 @@ __attribute__((noinline)) void measure(std::size_t n, double* const* __restrict 
   }
 }
 
+// The same measurement with each lane's own covariance and gain (the extended filter, dim 4).
+void measure_lanes_own_covariance(Lanes& L, double* const* p, double sigma) {
+  double* e[4] = {L.xh[0].data(), L.xh[1].data(), L.xh[2].data(), L.xh[3].data()};
+  const double* x[4] = {L.x[0].data(), L.x[1].data(), L.x[2].data(), L.x[3].data()};
+  const double* z[4] = {L.noise[0].data(), L.noise[1].data(), L.noise[2].data(), L.noise[3].data()};
+  update_covariance_lanes(L.count, e, x, z, p, L.running.data(), sigma);
+}
+
 void measure_lanes(Lanes& L, int dim, const Cov& K, double sigma) {
   double k[4][4] = {};
   for (int r = 0; r < dim; ++r)
@@ -314,10 +322,7 @@ std::uint64_t LawSimulator::run(BeliefParticles& b, const LawPhase& phase,
       measured = true;
       draw_normals(L, measurement_noise, static_cast<std::uint32_t>(step_counter));
       if (own_p) {
-        double* e[4] = {L.xh[0].data(), L.xh[1].data(), L.xh[2].data(), L.xh[3].data()};
-        const double* x[4] = {L.x[0].data(), L.x[1].data(), L.x[2].data(), L.x[3].data()};
-        const double* z[4] = {L.noise[0].data(), L.noise[1].data(), L.noise[2].data(), L.noise[3].data()};
-        update_covariance_lanes(L.count, e, x, z, pl, L.running.data(), sigma);
+        measure_lanes_own_covariance(L, pl, sigma);
       } else {
         const Cov K = covariance_update(b.P, sigma);
         measure_lanes(L, dim, K, sigma);

@@ -61,14 +61,7 @@ class DiagonalBuilder {
       }
       if (i == j) {  // on: law i+1 with localization on until its trigger
         BeliefParticles c = b;
-        std::vector<std::uint32_t> active = all_slots(N);
-        ledger.reset(N);
-        std::uint64_t step_counter = 0;
-        LawPhase ph = phase(i + 1);
-        ph.on_after_steps = 0;
-        steps += setup_.simulator.run(c, ph, stream(j, i, kOn, StreamPurpose::process),
-                                      stream(j, i, kOn, StreamPurpose::measurement), step_counter,
-                                      active, ledger, &timeouts_here);
+        steps += run_on_law(c, i, ledger, timeouts_here);
         st.choices.push_back(make_choice(Action::on, mdp.decision_state(i + 1, i + 1),
                                          survivors(ledger, N), mdp.coll(), &ledger, mdp));
       }
@@ -127,17 +120,10 @@ class DiagonalBuilder {
     chain_.clear();
     chain_.push_back(initial_belief(0));
     std::uint64_t steps = 0, timeouts_here = 0;
+    ParticleLedger ledger;
     for (int i = 0; i < n; ++i) {
       BeliefParticles c = chain_.back();
-      std::vector<std::uint32_t> active = all_slots(N);
-      ParticleLedger ledger;
-      ledger.reset(N);
-      std::uint64_t step_counter = 0;
-      LawPhase ph = phase(i + 1);
-      ph.on_after_steps = 0;
-      steps += setup_.simulator.run(c, ph, stream(i, i, kOn, StreamPurpose::process),
-                                    stream(i, i, kOn, StreamPurpose::measurement), step_counter, active,
-                                    ledger, &timeouts_here);
+      steps += run_on_law(c, i, ledger, timeouts_here);
       std::vector<std::uint32_t> alive;
       for (std::size_t p = 0; p < N; ++p)
         if (!ledger.collided[p]) alive.push_back(static_cast<std::uint32_t>(p));
@@ -157,6 +143,19 @@ class DiagonalBuilder {
   }
 
  private:
+  // The `on` action at s_i^i: law i+1 on all N particles of `c` with localization on until its
+  // trigger, on the streams of (j = i, i, on). Returns the particle-steps; `ledger` holds the rest.
+  std::uint64_t run_on_law(BeliefParticles& c, int i, ParticleLedger& ledger, std::uint64_t& timeouts) const {
+    std::vector<std::uint32_t> active = all_slots(n_particles_);
+    ledger.reset(n_particles_);
+    std::uint64_t step_counter = 0;
+    LawPhase ph = phase(i + 1);
+    ph.on_after_steps = 0;
+    return setup_.simulator.run(c, ph, stream(i, i, kOn, StreamPurpose::process),
+                                stream(i, i, kOn, StreamPurpose::measurement), step_counter, active, ledger,
+                                &timeouts);
+  }
+
   RandomStream stream(int j, int i, std::uint32_t code, StreamPurpose purpose) const {
     return RandomStream(StreamKey{seed_, static_cast<std::uint32_t>(j), static_cast<std::uint32_t>(i), code},
                         purpose);
@@ -289,14 +288,11 @@ std::size_t default_memory_cap_bytes() { return physical_memory_bytes() / 2; }
 
 std::size_t estimate_build_memory_bytes(const Scenario& sc, std::uint64_t particles, unsigned threads) {
   const int n = sc.waypoint_count();
-  const std::size_t per_particle =
-      3 * BeliefParticles::bytes_for(sc.state_dim(), 1, per_particle_covariance(sc)) + 4 * 3 + 1 + 4;
+  const std::size_t belief = BeliefParticles::bytes_for(sc.state_dim(), 1, per_particle_covariance(sc));
+  const std::size_t per_particle = 3 * belief + 4 * 3 + 1 + 4;
   const std::size_t states = static_cast<std::size_t>(n + 1) * static_cast<std::size_t>(n + 2) / 2 + 3;
   // The on-chain keeps B~_0 .. B~_n for the whole build.
-  const std::size_t chain = sc.belief == BeliefModel::on_chain
-                                ? static_cast<std::size_t>(n + 1) *
-                                      BeliefParticles::bytes_for(sc.state_dim(), 1, per_particle_covariance(sc))
-                                : 0;
+  const std::size_t chain = sc.belief == BeliefModel::on_chain ? static_cast<std::size_t>(n + 1) * belief : 0;
   return (static_cast<std::size_t>(threads) * per_particle + chain) * particles + states * 400;
 }
 
