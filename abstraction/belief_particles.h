@@ -1,8 +1,9 @@
 // BeliefParticles: a belief as N joint samples (true state x, estimate x_hat), stored as
 // structure-of-arrays so the per-step loops stream through memory, plus what all particles share:
 // the noise-free nominal state and the sensor clock (steps since the last measurement). The
-// filter covariance is either one matrix shared by all particles (P) or, for the extended filter
-// of the unicycle and rover, one per particle (p: the ten entries of its upper triangle).
+// filter covariance is either one matrix shared by all particles (P) or one per particle (p: the
+// ten entries of its upper triangle; the extended filter of the unicycle and rover, and every
+// robot of the closed-loop validation, whose filters run on their own measurement histories).
 #pragma once
 
 #include <array>
@@ -28,6 +29,9 @@ struct BeliefParticles {
   std::array<std::vector<double>, kCovEntries> p;     // per-particle covariance, entry-major
   std::array<double, kMaxStateDim> nominal{};         // noise-free nominal (x = x_hat)
   int steps_since_measurement = 0;
+  // The random streams are keyed by slot + stream_offset: a block of validation robots held from
+  // slot 0 draws the numbers of their global run indices.
+  std::uint32_t stream_offset = 0;
 
   std::size_t size() const { return x[0].size(); }
   bool per_particle_covariance() const { return !p[0].empty(); }
@@ -38,10 +42,11 @@ struct BeliefParticles {
       xh[d].assign(d < dim ? n : 0, 0.0);
     }
   }
-  // Gives every particle its own copy of `cov` (a 4x4 covariance).
+  // Gives every particle its own copy of `cov` (4x4, or smaller and padded with zeros).
   void set_per_particle_covariance(const Cov& cov) {
     for (int r = 0; r < kMaxStateDim; ++r)
-      for (int c = r; c < kMaxStateDim; ++c) p[cov_entry(r, c)].assign(size(), cov(r, c));
+      for (int c = r; c < kMaxStateDim; ++c)
+        p[cov_entry(r, c)].assign(size(), r < cov.rows() && c < cov.cols() ? cov(r, c) : 0.0);
   }
   Cov particle_covariance(std::size_t k) const {
     Cov c(kMaxStateDim, kMaxStateDim);

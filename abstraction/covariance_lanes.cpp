@@ -58,6 +58,23 @@ void predict_covariance_lanes(std::size_t n, const double* __restrict e2, const 
   }
 }
 
+void predict_covariance_lanes_linear(std::size_t n, CovLanes p, const double* __restrict run,
+                                     const double (&f)[2][2], double q) {
+  const CovEntries P(p);
+  const double a = f[0][0], b = f[0][1], c = f[1][0], d = f[1][1];
+#pragma GCC ivdep
+  for (std::size_t l = 0; l < n; ++l) {
+    const double m = run[l];
+    // F P, then (F P) F^T.
+    const double r00 = a * P.p00[l] + b * P.p01[l], r01 = a * P.p01[l] + b * P.p11[l];
+    const double r10 = c * P.p00[l] + d * P.p01[l], r11 = c * P.p01[l] + d * P.p11[l];
+    const double n00 = r00 * a + r01 * b + q, n01 = r00 * c + r01 * d, n11 = r10 * c + r11 * d + q;
+    P.p00[l] += m * (n00 - P.p00[l]);
+    P.p01[l] += m * (n01 - P.p01[l]);
+    P.p11[l] += m * (n11 - P.p11[l]);
+  }
+}
+
 void update_covariance_lanes(std::size_t n, double* const* xh_in, const double* const* x_in,
                              const double* const* z_in, CovLanes p, const double* __restrict run,
                              double sigma) {
@@ -142,7 +159,8 @@ std::size_t trigger_lanes(std::size_t n, const double* __restrict xh0, const dou
                           double wx, double wy, double eps2, unsigned char* __restrict stop) {
   double q[kCovEntries];
   for (int r = 0; r < kMaxStateDim; ++r)
-    for (int c = r; c < kMaxStateDim; ++c) q[cov_entry(r, c)] = q_target(r, c);
+    for (int c = r; c < kMaxStateDim; ++c)
+      q[cov_entry(r, c)] = r < q_target.rows() && c < q_target.cols() ? q_target(r, c) : 0.0;
   std::size_t stopped = 0;
   for (std::size_t l = 0; l < n; ++l) {
     stop[l] = 0;

@@ -1,6 +1,8 @@
-// The extended Kalman filter of the unicycle and rover for many particles at once, each with its
-// own covariance linearized at its own estimate (the robot's filter, not one along the nominal).
-// Structure-of-arrays over lanes, masked by `run` (1.0 running, 0.0 frozen), so the loops vectorize.
+// The Kalman filter for many particles at once, each with its own covariance: the extended filter
+// of the unicycle and rover linearized at each estimate, and the linear robot's filter (for the
+// validation's robots, whose measurement histories differ). Structure-of-arrays over lanes,
+// masked by `run` (1.0 running, 0.0 frozen), so the loops vectorize. The linear robot's 2x2
+// covariance sits in the top-left corner of the 4x4 layout with zeros around it.
 #pragma once
 
 #include <cstddef>
@@ -17,6 +19,11 @@ using CovLanes = double* const*;
 void predict_covariance_lanes(std::size_t n, const double* e2, const double* e3, CovLanes p,
                               const double* run, double dt_s, double q);
 
+// P <- F P F^T + q I on the top-left 2x2 block for every running lane (the linear robot: F is
+// the same for every state).
+void predict_covariance_lanes_linear(std::size_t n, CovLanes p, const double* run, const double (&f)[2][2],
+                                     double q);
+
 // Measurement z = x + sigma * noise (H = I) for every running lane: x_hat += K (z - x_hat),
 // P <- (I - K) P with K = P (P + sigma^2 I)^-1, through the Cholesky factor of P + sigma^2 I.
 // sigma = 0 is an exact measurement (x_hat = x, P = 0).
@@ -25,6 +32,7 @@ void update_covariance_lanes(std::size_t n, double* const* xh, const double* con
 
 // For the trigger of eq. (termrule): stop[l] = 1 where lane l runs, max |P_l - Q| < eps_var and
 // the estimate is within eps_mean of the waypoint (squared distance below eps2). Returns how many.
+// A Q smaller than 4x4 is compared as if padded with zeros.
 std::size_t trigger_lanes(std::size_t n, const double* xh0, const double* xh1, CovLanes p,
                           const double* run, const Cov& q_target, double eps_var, double wx,
                           double wy, double eps2, unsigned char* stop);

@@ -47,8 +47,8 @@ struct Lanes {
 
 std::size_t padded(std::size_t n) { return (n + kLaneBlock - 1) / kLaneBlock * kLaneBlock; }
 
-// noise[d][l] = standard normals for (slot[l], step) of `stream`, all lanes at once.
-void draw_normals(Lanes& L, const RandomStream& stream, std::uint32_t step) {
+// noise[d][l] = standard normals for (slot[l] + offset, step) of `stream`, all lanes at once.
+void draw_normals(Lanes& L, const RandomStream& stream, std::uint32_t step, std::uint32_t offset) {
   const std::size_t n = L.count;
   const auto key = stream.key();
   const std::uint32_t w2 = stream.word2(), w3 = stream.word3();
@@ -58,7 +58,7 @@ void draw_normals(Lanes& L, const RandomStream& stream, std::uint32_t step) {
   std::uint32_t* __restrict r2 = L.raw[2].data();
   std::uint32_t* __restrict r3 = L.raw[3].data();
   for (std::size_t l = 0; l < n; ++l) {
-    const RandomStream::Philox::ctr_type ctr = {{slot[l], step, w2, w3}};
+    const RandomStream::Philox::ctr_type ctr = {{slot[l] + offset, step, w2, w3}};
     const auto r = RandomStream::Philox()(ctr, key);
     r0[l] = r.v[0];
     r1[l] = r.v[1];
@@ -223,13 +223,19 @@ std::uint64_t LawSimulator::run(BeliefParticles& b, const LawPhase& phase,
                                 const RandomStream& process_noise,
                                 const RandomStream& measurement_noise,
                                 std::uint64_t& step_counter, std::vector<std::uint32_t>& active,
-                                ParticleLedger& ledger, std::uint64_t* timeouts) const {
+                                ParticleLedger& ledger, std::uint64_t* timeouts,
+                                StepObserver* observer) const {
   const int dim = dyn_.dim();
-  // Per-particle covariances exist for the extended filter only (dim 4); see BeliefParticles.
   const bool own_p = b.per_particle_covariance();
   const int cov_entries = own_p ? kCovEntries : 0;
   const bool triggered = phase.on_after_steps >= 0;
   const Cov Qd = dyn_.process_covariance();
+  double f_linear[2][2] = {};  // the linear robot's F, the same at every state
+  if (dim == 2) {
+    const Cov F = dyn_.transition_jacobian(b.nominal.data());
+    for (int r = 0; r < 2; ++r)
+      for (int c = 0; c < 2; ++c) f_linear[r][c] = F(r, c);
+  }
   const double eps2 = eps_mean_m_ * eps_mean_m_;
   std::uint64_t particle_steps = 0;
 
@@ -282,6 +288,8 @@ std::uint64_t LawSimulator::run(BeliefParticles& b, const LawPhase& phase,
     if (running == 0) break;
     if (triggered && t >= timeout_steps_) {
       if (timeouts) *timeouts += running;
+      for (std::size_t l = 0; l < live; ++l)
+        if (L.running[l] > 0.0) ++ledger.timeouts[L.slot[l]];
       break;
     }
     const bool loc_on = triggered && t >= phase.on_after_steps;
@@ -292,7 +300,9 @@ std::uint64_t LawSimulator::run(BeliefParticles& b, const LawPhase& phase,
     // (shared) once along the nominal.
     double* pl[kCovEntries] = {};
     for (int k = 0; k < cov_entries; ++k) pl[k] = L.p[k].data();
-    if (own_p)
+    if (own_p && dim == 2)
+      predict_covariance_lanes_linear(L.count, pl, L.running.data(), f_linear, Qd(0, 0));
+    else if (own_p)
       predict_covariance_lanes(L.count, L.xh[2].data(), L.xh[3].data(), pl, L.running.data(), dyn_.dt_s(),
                                Qd(0, 0));
     else
@@ -303,8 +313,11 @@ std::uint64_t LawSimulator::run(BeliefParticles& b, const LawPhase& phase,
 
     for (std::size_t l = 0; l < L.count; ++l) L.steps[l] += L.running[l] > 0.0 ? 1 : 0;
     particle_steps += running;
-    draw_normals(L, process_noise, static_cast<std::uint32_t>(step_counter));
+    draw_normals(L, process_noise, static_cast<std::uint32_t>(step_counter), b.stream_offset);
     step_lanes(L, dyn_, phase.wx, phase.wy);
+    if (observer)
+      for (std::size_t l = 0; l < L.count; ++l)
+        if (L.running[l] > 0.0) observer->on_step(L.slot[l], L.x[0][l], L.x[1][l], loc_on, phase.booting);
     for (std::size_t l = 0; l < L.count; ++l) {
       if (L.running[l] > 0.0 && coll_.collides(L.x[0][l], L.x[1][l])) {
         L.collided[l] = 1;
@@ -320,7 +333,7 @@ std::uint64_t LawSimulator::run(BeliefParticles& b, const LawPhase& phase,
     if (++b.steps_since_measurement >= period) {
       b.steps_since_measurement = 0;
       measured = true;
-      draw_normals(L, measurement_noise, static_cast<std::uint32_t>(step_counter));
+      draw_normals(L, measurement_noise, static_cast<std::uint32_t>(step_counter), b.stream_offset);
       if (own_p) {
         measure_lanes_own_covariance(L, pl, sigma);
       } else {

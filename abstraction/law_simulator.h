@@ -1,7 +1,8 @@
 // LawSimulator: executes one control law of the trajectory on a set of particles (the closed
 // loop of true dynamics, sensors, Kalman filter and controller), with the termination rule of
 // eq. (termrule): time-triggered while localization is not on, convergence-triggered once it is.
-// Used by the MDP builder (N particles at once) and by the closed-loop validation (one robot).
+// Used by the MDP builder (N particles at once) and by the closed-loop validation (a block of
+// robots at the same decision state taking the same action).
 #pragma once
 
 #include <cstdint>
@@ -31,13 +32,23 @@ struct LawPhase {
 // Per-particle bookkeeping over one action (one or more laws); indices are particle slots.
 struct ParticleLedger {
   std::vector<std::uint32_t> steps_total, steps_boot, steps_on;
+  std::vector<std::uint32_t> timeouts;  // laws that ended at the timeout instead of the trigger
   std::vector<std::uint8_t> collided;
   void reset(std::size_t n) {
     steps_total.assign(n, 0);
     steps_boot.assign(n, 0);
     steps_on.assign(n, 0);
+    timeouts.assign(n, 0);
     collided.assign(n, 0);
   }
+};
+
+// Sees every running particle after each integration step, before the collision check (the
+// validation records its sample runs with it). The abstraction runs without one.
+class StepObserver {
+ public:
+  virtual ~StepObserver() = default;
+  virtual void on_step(std::uint32_t slot, double x_m, double y_m, bool localization_on, bool booting) = 0;
 };
 
 struct SensorTiming {
@@ -59,7 +70,7 @@ class LawSimulator {
   std::uint64_t run(BeliefParticles& b, const LawPhase& phase, const RandomStream& process_noise,
                     const RandomStream& measurement_noise, std::uint64_t& step_counter,
                     std::vector<std::uint32_t>& active, ParticleLedger& ledger,
-                    std::uint64_t* timeouts) const;
+                    std::uint64_t* timeouts, StepObserver* observer = nullptr) const;
 
   const RobotDynamics& dynamics() const { return dyn_; }
   const CollisionMap& collision() const { return coll_; }

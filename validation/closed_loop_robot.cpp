@@ -1,9 +1,9 @@
 #include "validation/closed_loop_robot.h"
 
-#include <optional>
+#include <algorithm>
 #include <string>
+#include <tuple>
 
-#include "abstraction/kalman_filter.h"
 #include "abstraction/geometry.h"
 #include "abstraction/law_simulator.h"
 #include "abstraction/random_stream.h"
@@ -38,90 +38,51 @@ class TraceRecorder {
   bool last_written_ = true;
 };
 
-// One robot's continuous state: true state, its own estimate and covariance, sensor clock.
-struct RobotState {
-  double x[kMaxStateDim] = {0, 0, 0, 0};
-  double xh[kMaxStateDim] = {0, 0, 0, 0};
-  Cov P;
-  int steps_since_measurement = 0;
-};
-
-// One law of the closed loop for a single robot: the same step as the abstraction's
-// LawSimulator (true dynamics with process noise, the estimate's prediction, the covariance
-// predict/update, measurements at the active sensor's rate, the trigger of eq. (termrule) once
-// localization is on, the timeout), except that the extended filter is linearized at this
-// robot's own estimate. Written out here, scalar, so that a run can be recorded step by step
-// and one robot does not pay for the particle kernel's vector lanes. Returns false on collision.
-class RobotLoop {
+// Hands the kernel's steps of the recorded robots (the block's first slots) to their recorders.
+class TraceObserver : public StepObserver {
  public:
-  RobotLoop(const Scenario& sc, const SimulationSetup& setup)
-      : dyn_(setup.dynamics),
-        coll_(setup.collision),
-        sensors_(setup.sensors),
-        qd_(setup.dynamics.process_covariance()),
-        noise_(setup.dynamics.process_noise_scale()),
-        eps2_(sc.controller.eps_mean_m * sc.controller.eps_mean_m),
-        eps_var_(sc.controller.eps_var),
-        timeout_steps_(setup.simulator.timeout_steps()) {}
-
-  bool run(RobotState& s, const LawPhase& ph, const RandomStream& proc, const RandomStream& meas,
-           std::uint64_t& step_counter, RobotOutcome& out, TraceRecorder* rec) const {
-    const int n = dyn_.dim();
-    const bool triggered = ph.on_after_steps >= 0;
-    double u[kMaxStateDim], xi[kMaxStateDim];
-    for (int t = 0;; ++t) {
-      if (!triggered && t >= ph.fixed_steps) return true;
-      if (triggered && t >= timeout_steps_) {
-        ++out.timeouts;
-        return true;
-      }
-      const bool loc_on = triggered && t >= ph.on_after_steps;
-      // The localization's first measurement comes one full period after it switches on.
-      if (triggered && t == ph.on_after_steps && t > 0) s.steps_since_measurement = 0;
-      const std::uint32_t step = static_cast<std::uint32_t>(step_counter++);
-
-      covariance_predict(s.P, dyn_.transition_jacobian(s.xh), qd_);
-      dyn_.control(s.xh, ph.wx, ph.wy, u);
-      proc.normal4(0, step, xi);
-      dyn_.step(s.x, u, xi, noise_);
-      dyn_.predict(s.xh, u);
-      ++out.steps_total;
-      if (loc_on)
-        ++out.steps_on;
-      else if (ph.booting)
-        ++out.steps_boot;
-      const bool collided = coll_.collides(s.x[0], s.x[1]);
-      if (rec) rec->on_step(s.x[0], s.x[1], loc_on, ph.booting);
-      if (collided) return false;
-
-      const int period = loc_on ? sensors_.localization_steps : sensors_.odometry_steps;
-      if (++s.steps_since_measurement < period) continue;
-      s.steps_since_measurement = 0;
-      const double sigma = loc_on ? sensors_.sigma_localization : sensors_.sigma_odometry;
-      const Cov K = covariance_update(s.P, sigma);
-      meas.normal4(0, step, xi);
-      double innov[kMaxStateDim];
-      for (int d = 0; d < n; ++d) innov[d] = s.x[d] + sigma * xi[d] - s.xh[d];
-      for (int r = 0; r < n; ++r) {
-        double corr = 0.0;
-        for (int c = 0; c < n; ++c) corr += K(r, c) * innov[c];
-        s.xh[r] += corr;
-      }
-      if (loc_on && ph.q_target && (s.P - *ph.q_target).cwiseAbs().maxCoeff() < eps_var_) {
-        const double ex = s.xh[0] - ph.wx, ey = s.xh[1] - ph.wy;
-        if (ex * ex + ey * ey < eps2_) return true;
-      }
-    }
+  explicit TraceObserver(std::vector<TraceRecorder>& recorders) : recorders_(recorders) {}
+  void on_step(std::uint32_t slot, double x_m, double y_m, bool localization_on, bool booting) override {
+    if (slot < recorders_.size()) recorders_[slot].on_step(x_m, y_m, localization_on, booting);
   }
 
  private:
-  const RobotDynamics& dyn_;
-  const CollisionMap& coll_;
-  SensorTiming sensors_;
-  Cov qd_;
-  double noise_, eps2_, eps_var_;
-  int timeout_steps_;
+  std::vector<TraceRecorder>& recorders_;
 };
+
+// Where one robot of the block is: its decision state s_i^j, its sensor clock (steps since the
+// last measurement, which the kernel shares among the robots it runs together) and how many
+// actions it has drawn.
+struct Cursor {
+  int i = 0, j = 0;
+  int steps_since_measurement = 0;
+  std::uint32_t decisions = 0;
+  bool done = false;
+};
+
+// A robot at decision point i with the action it drew.
+struct Pending {
+  int j, steps_since_measurement;
+  Action action;
+  std::uint32_t slot;
+  auto key() const { return std::tuple(j, steps_since_measurement, static_cast<int>(action), slot); }
+};
+
+void check_action(const SimulationSetup& setup, int n, int i, int j, Action a) {
+  if (a == Action::end) {
+    if (i != n)
+      throw InputError("schedule", 0, "end", "`end` before the last decision point (i=" + std::to_string(i) + ")");
+    return;
+  }
+  if (i >= n) throw InputError("schedule", 0, "end", "the last decision point must take `end`");
+  if (a == Action::on && j != i)
+    throw InputError("schedule", 0, "on",
+                     "`on` at s_" + std::to_string(i) + "^" + std::to_string(j) + " (localization must boot first)");
+  if (a == Action::sbo && (setup.chain.sbo_target(i, setup.boot_steps) < 0 || i == j))
+    throw InputError("schedule", 0, "sbo", "`sbo` is not offered at s_" + std::to_string(i) + "^" + std::to_string(j));
+  if (a != Action::on && a != Action::off && a != Action::sbo)
+    throw InputError("schedule", 0, action_name(a), "not an action of a triangular MDP's decision state");
+}
 
 }  // namespace
 
@@ -160,36 +121,47 @@ Action draw_action(const Schedule& schedule, int i, int j, double u) {
   return Schedule::kActions[static_cast<std::size_t>(last_positive)];  // rounding of the sum
 }
 
-RobotOutcome simulate_robot(const Scenario& sc, const SimulationSetup& setup, const Schedule& schedule,
-                            std::uint64_t seed, std::uint64_t run_index, std::vector<TrajectoryPoint>* trace,
-                            int decimation) {
+std::vector<RobotOutcome> simulate_robots(const Scenario& sc, const SimulationSetup& setup, const Schedule& schedule,
+                                          std::uint64_t seed, std::uint64_t first_run, std::size_t count,
+                                          std::vector<std::vector<TrajectoryPoint>>* traces, int decimation) {
   const int n = sc.waypoint_count();
   if (schedule.waypoints() != n)
     throw InputError("schedule", 0, "i",
                      "the schedule has " + std::to_string(schedule.waypoints()) + " decision points, the scenario " +
                          std::to_string(n) + " waypoints");
-  const auto lo = static_cast<std::uint32_t>(run_index & 0xffffffffu);
-  const auto hi = static_cast<std::uint32_t>(run_index >> 32);
-  const RandomStream proc(StreamKey{seed, lo, hi, kValidationProcessCode}, StreamPurpose::validation);
-  const RandomStream meas(StreamKey{seed, lo, hi, kValidationMeasurementCode}, StreamPurpose::validation);
-  const RandomStream act(StreamKey{seed, lo, hi, kValidationActionCode}, StreamPurpose::action);
+  if (first_run + count > kMaxValidationRuns)
+    throw InputError("command line", 0, "--runs", "expected at most " + std::to_string(kMaxValidationRuns) + " runs");
+  const RandomStream act(StreamKey{seed, 0, 0, kValidationActionCode}, StreamPurpose::action);
 
-  // s_0^0: x = x_hat = x~_0, P = 0, localization on (its boot is not charged).
+  // s_0^0: x = x_hat = x~_0, P = 0, localization on (its boot is not charged). Every robot keeps
+  // its own covariance: their measurement histories differ (on-laws end at their own trigger).
   const int dim = setup.dynamics.dim();
-  RobotState st;
-  for (int d = 0; d < dim; ++d) st.x[d] = st.xh[d] = setup.chain.initial[d];
-  st.P = Cov::Zero(dim, dim);
-
-  std::optional<TraceRecorder> recorder;
-  if (trace) {
-    trace->clear();
-    trace->push_back({0.0, st.x[0], st.x[1], LocalizationStatus::on});
-    recorder.emplace(*trace, decimation, sc.dt_s);
+  BeliefParticles b;
+  b.resize(dim, count);
+  for (int d = 0; d < dim; ++d) {
+    std::fill(b.x[d].begin(), b.x[d].end(), setup.chain.initial[d]);
+    std::fill(b.xh[d].begin(), b.xh[d].end(), setup.chain.initial[d]);
   }
+  b.P = Cov::Zero(dim, dim);
+  b.set_per_particle_covariance(b.P);
+  b.nominal = setup.chain.initial;
+  b.stream_offset = static_cast<std::uint32_t>(first_run);
+  ParticleLedger ledger;  // over the whole run, never reset
+  ledger.reset(count);
 
-  const RobotLoop loop(sc, setup);
-  RobotOutcome out;
-  std::uint64_t step_counter = 0;  // one clock for the whole run keys the noise streams
+  std::vector<TraceRecorder> recorders;
+  if (traces) {
+    traces->resize(std::min(traces->size(), count));
+    recorders.reserve(traces->size());
+    for (auto& trace : *traces) {
+      trace.clear();
+      trace.push_back({0.0, setup.chain.initial[0], setup.chain.initial[1], LocalizationStatus::on});
+      recorders.emplace_back(trace, decimation, sc.dt_s);
+    }
+  }
+  TraceObserver observer(recorders);
+  StepObserver* const watch = recorders.empty() ? nullptr : &observer;
+
   auto phase = [&](int law) {
     LawPhase ph;
     ph.law = law;
@@ -200,59 +172,105 @@ RobotOutcome simulate_robot(const Scenario& sc, const SimulationSetup& setup, co
     ph.q_target = &setup.chain.law(law).q;
     return ph;
   };
-  auto run_law = [&](const LawPhase& ph) {
-    return loop.run(st, ph, proc, meas, step_counter, out, recorder ? &*recorder : nullptr);
-  };
 
-  int i = 0, j = 0;
-  std::uint64_t decision = 0;
-  for (;;) {
-    out.final_i = i;
-    out.final_j = j;
-    const Action a = draw_action(schedule, i, j, act.uniform(0, decision++));
-    bool alive = true;
-    if (a == Action::end) {
-      if (i != n)
-        throw InputError("schedule", 0, "end", "`end` before the last decision point (i=" + std::to_string(i) + ")");
-      out.reached_target = point_in_polygon(sc.workspace.target, st.x[0], st.x[1]);
-      break;
-    }
-    if (i >= n) throw InputError("schedule", 0, "end", "the last decision point must take `end`");
-    if (a == Action::on) {
-      if (j != i)
-        throw InputError("schedule", 0, "on", "`on` at s_" + std::to_string(i) + "^" + std::to_string(j) +
-                                                   " (localization must boot first)");
-      LawPhase ph = phase(i + 1);
-      ph.on_after_steps = 0;
-      alive = run_law(ph);
-      i = j = i + 1;
-    } else if (a == Action::off) {
-      alive = run_law(phase(i + 1));
-      i = i + 1;
-    } else if (a == Action::sbo) {
-      const int m = setup.chain.sbo_target(i, setup.boot_steps);
-      if (m < 0 || i == j)
-        throw InputError("schedule", 0, "sbo", "`sbo` is not offered at s_" + std::to_string(i) + "^" + std::to_string(j));
-      int boot_left = setup.boot_steps;
-      for (int k = i + 1; k <= m && alive; ++k) {
-        LawPhase ph = phase(k);
-        ph.booting = true;
-        if (k < m)
-          boot_left -= ph.fixed_steps;
-        else
-          ph.on_after_steps = boot_left;
-        alive = run_law(ph);
+  std::vector<RobotOutcome> out(count);
+  std::vector<Cursor> cursor(count);
+  std::vector<Pending> here;
+  std::vector<std::uint32_t> active, group;
+  std::vector<std::uint32_t> timeouts_before;
+  std::uint64_t timeouts_ignored = 0;
+  // Decision points in order: every action moves a robot to a larger i.
+  for (int i = 0; i <= n; ++i) {
+    here.clear();
+    for (std::uint32_t r = 0; r < count; ++r) {
+      Cursor& c = cursor[r];
+      if (c.done || c.i != i) continue;
+      out[r].final_i = i;
+      out[r].final_j = c.j;
+      const Action a = draw_action(schedule, i, c.j, act.uniform(b.stream_offset + r, c.decisions++));
+      check_action(setup, n, i, c.j, a);
+      if (a == Action::end) {
+        out[r].reached_target = point_in_polygon(sc.workspace.target, b.x[0][r], b.x[1][r]);
+        c.done = true;
+        continue;
       }
-      i = j = m;
-    } else {
-      throw InputError("schedule", 0, action_name(a), "not an action of a triangular MDP's decision state");
+      here.push_back(Pending{c.j, c.steps_since_measurement, a, r});
     }
-    if (!alive) {
-      out.collided = true;
-      break;
+    std::sort(here.begin(), here.end(), [](const Pending& x, const Pending& y) { return x.key() < y.key(); });
+    for (std::size_t g = 0; g < here.size();) {
+      const Pending& first = here[g];
+      group.clear();
+      for (; g < here.size() && here[g].j == first.j && here[g].steps_since_measurement == first.steps_since_measurement &&
+             here[g].action == first.action;
+           ++g)
+        group.push_back(here[g].slot);
+      timeouts_before.clear();
+      for (std::uint32_t r : group) timeouts_before.push_back(ledger.timeouts[r]);
+
+      const RandomStream proc(StreamKey{seed, 0, static_cast<std::uint32_t>(i), kValidationProcessCode},
+                              StreamPurpose::validation);
+      const RandomStream meas(StreamKey{seed, 0, static_cast<std::uint32_t>(i), kValidationMeasurementCode},
+                              StreamPurpose::validation);
+      b.steps_since_measurement = first.steps_since_measurement;
+      std::uint64_t step_counter = 0;
+      active = group;
+      int next_i = i + 1, next_j = first.j;
+      if (first.action == Action::on) {
+        LawPhase ph = phase(i + 1);
+        ph.on_after_steps = 0;
+        setup.simulator.run(b, ph, proc, meas, step_counter, active, ledger, &timeouts_ignored, watch);
+        next_j = i + 1;
+      } else if (first.action == Action::off) {
+        setup.simulator.run(b, phase(i + 1), proc, meas, step_counter, active, ledger, &timeouts_ignored, watch);
+      } else {  // sbo: odometry while booting, then on until law m's trigger
+        const int m = setup.chain.sbo_target(i, setup.boot_steps);
+        int boot_left = setup.boot_steps;
+        for (int k = i + 1; k <= m && !active.empty(); ++k) {
+          LawPhase ph = phase(k);
+          ph.booting = true;
+          if (k < m)
+            boot_left -= ph.fixed_steps;
+          else
+            ph.on_after_steps = boot_left;
+          setup.simulator.run(b, ph, proc, meas, step_counter, active, ledger, &timeouts_ignored, watch);
+        }
+        next_i = next_j = m;
+      }
+      // A triggered law ends right after a measurement (clock 0); a time-triggered one, or a
+      // timeout, leaves the clock the kernel shared.
+      for (std::size_t q = 0; q < group.size(); ++q) {
+        const std::uint32_t r = group[q];
+        Cursor& c = cursor[r];
+        if (ledger.collided[r]) {
+          c.done = true;
+          out[r].collided = true;
+          continue;
+        }
+        const bool timed_out = ledger.timeouts[r] != timeouts_before[q];
+        c.i = next_i;
+        c.j = next_j;
+        c.steps_since_measurement = first.action == Action::off || timed_out ? b.steps_since_measurement : 0;
+      }
     }
   }
-  if (recorder) recorder->finish();
+  for (std::size_t r = 0; r < count; ++r) {
+    out[r].steps_total = ledger.steps_total[r];
+    out[r].steps_boot = ledger.steps_boot[r];
+    out[r].steps_on = ledger.steps_on[r];
+    out[r].timeouts = ledger.timeouts[r];
+  }
+  for (TraceRecorder& rec : recorders) rec.finish();
+  return out;
+}
+
+RobotOutcome simulate_robot(const Scenario& sc, const SimulationSetup& setup, const Schedule& schedule,
+                            std::uint64_t seed, std::uint64_t run_index, std::vector<TrajectoryPoint>* trace,
+                            int decimation) {
+  std::vector<std::vector<TrajectoryPoint>> traces(trace ? 1 : 0);
+  const RobotOutcome out = simulate_robots(sc, setup, schedule, seed, run_index, 1, trace ? &traces : nullptr,
+                                           decimation)
+                               .front();
+  if (trace) *trace = std::move(traces.front());
   return out;
 }
 

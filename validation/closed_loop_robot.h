@@ -1,8 +1,8 @@
-// One robot of the closed-loop Monte-Carlo validation (DESIGN.md "Outputs a user gets"): the
-// real continuous system — true dynamics, sensors, its own extended Kalman filter linearized
-// at its own estimate, the controllers and the localization module booting in real time —
-// driven by a randomized schedule pi(a | s_i^j) drawn at each decision point. Unlike the
-// abstraction there is no resampling and no belief reset: the state carries on across laws.
+// Robots of the closed-loop Monte-Carlo validation (DESIGN.md "Outputs a user gets"): the real
+// continuous system — true dynamics, sensors, each robot's own Kalman filter (the extended one
+// linearized at its own estimate), the controllers and the localization module booting in real
+// time — driven by a randomized schedule pi(a | s_i^j) drawn at each decision point. Unlike the
+// abstraction there is no resampling and no belief reset: each state carries on across laws.
 #pragma once
 
 #include <cstdint>
@@ -36,15 +36,30 @@ struct RobotOutcome {
   double energy_j(const Scenario& sc) const;      // base power all the time plus the bracket
 };
 
-// Stream codes of the validation: distinct from the abstraction's (which are < 32), and the
-// run index goes into the (j, i) words of the key, so every robot has its own streams.
+// Stream codes of the validation, distinct from the abstraction's (which are < 32). The noise of
+// the action taken at decision point i is the stream (seed, 0, i, code) at particle = run index
+// and step = the action's own step count; a robot passes each i at most once, so every robot
+// has its own numbers, whatever block it is simulated in.
 inline constexpr std::uint32_t kValidationProcessCode = 32;
 inline constexpr std::uint32_t kValidationMeasurementCode = 33;
 inline constexpr std::uint32_t kValidationActionCode = 34;
 
-// Simulates robot `run_index` under `schedule` (which must have the scenario's waypoint count).
-// `trace`, if given, receives the true position and module status every `decimation` steps
-// plus the first and the last point. Thread-safe: `setup` is only read.
+// The largest run index + 1: the run index is a 32-bit word of the random counter.
+inline constexpr std::uint64_t kMaxValidationRuns = 0x100000000ull;
+
+// Simulates robots first_run .. first_run + count - 1 under `schedule` (which must have the
+// scenario's waypoint count) as one block: decision point by decision point, the robots at the
+// same s_i^j and sensor phase that draw the same action run that action together in the
+// particle kernel's lanes. A robot's outcome depends only on (seed, its run index), not on the
+// block. `traces`, if given, receives for the block's first traces->size() robots the true
+// position and module status every `decimation` steps plus the first and the last point.
+// Thread-safe: `setup` is only read.
+std::vector<RobotOutcome> simulate_robots(const Scenario& sc, const SimulationSetup& setup, const Schedule& schedule,
+                                          std::uint64_t seed, std::uint64_t first_run, std::size_t count,
+                                          std::vector<std::vector<TrajectoryPoint>>* traces = nullptr,
+                                          int decimation = 1);
+
+// One robot: simulate_robots with a block of one.
 RobotOutcome simulate_robot(const Scenario& sc, const SimulationSetup& setup, const Schedule& schedule,
                             std::uint64_t seed, std::uint64_t run_index,
                             std::vector<TrajectoryPoint>* trace = nullptr, int decimation = 1);

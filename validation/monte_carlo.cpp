@@ -1,11 +1,13 @@
 #include "validation/monte_carlo.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <exception>
 #include <mutex>
 #include <thread>
 
+#include "common/input_error.h"
 #include "common/progress.h"
 
 namespace tradeoff {
@@ -57,17 +59,24 @@ ValidationResult run_monte_carlo(const Scenario& sc, const SimulationSetup& setu
 
   Progress::set_enabled(options.show_progress);
   Progress progress("validation: robots simulated", R, "runs");
-  const std::uint64_t chunk = 64;
+  if (R > kMaxValidationRuns)
+    throw InputError("command line", 0, "--runs", "expected at most " + std::to_string(kMaxValidationRuns) + " runs");
+  // Blocks of robots, each simulated through the whole schedule in the kernel's lanes. The
+  // block size does not change any robot's outcome, only how well the lanes fill.
+  const std::uint64_t block = 512;
   std::atomic<std::uint64_t> next{0};
   std::mutex error_mutex;
   std::exception_ptr error;
   auto worker = [&]() {
     try {
-      for (std::uint64_t begin; (begin = next.fetch_add(chunk)) < R;) {
-        const std::uint64_t end = std::min(R, begin + chunk);
-        for (std::uint64_t r = begin; r < end; ++r)
-          outcomes[r] = simulate_robot(sc, setup, schedule, options.seed, r,
-                                       r < recorded ? &res.trajectories[r] : nullptr, decimation);
+      for (std::uint64_t begin; (begin = next.fetch_add(block)) < R;) {
+        const std::uint64_t end = std::min(R, begin + block);
+        std::vector<std::vector<TrajectoryPoint>> traces(begin < recorded ? std::min<std::uint64_t>(recorded, end) - begin : 0);
+        const std::vector<RobotOutcome> block_out =
+            simulate_robots(sc, setup, schedule, options.seed, begin, end - begin, traces.empty() ? nullptr : &traces,
+                            decimation);
+        std::copy(block_out.begin(), block_out.end(), outcomes.begin() + static_cast<std::ptrdiff_t>(begin));
+        for (std::size_t t = 0; t < traces.size(); ++t) res.trajectories[begin + t] = std::move(traces[t]);
         progress.advance(end - begin);
       }
     } catch (...) {

@@ -1,6 +1,6 @@
 // The closed-loop Monte-Carlo validation of one schedule: R independent robots
-// (simulate_robot), run in parallel with one random stream per robot, so the result is
-// byte-identical for any thread count. Gives the empirical objectives with 95% intervals
+// (simulate_robots, in blocks on the worker threads) with their own random streams, so the
+// result is byte-identical for any thread count. Gives the empirical objectives with 95% intervals
 // (Wilson for P_targ / P_coll, Student-t for the expected energies and duration) beside the
 // schedule's values predicted on the MDP, and keeps the first runs' trajectories for figures.
 #pragma once

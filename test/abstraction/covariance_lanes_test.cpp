@@ -123,6 +123,52 @@ TEST(CovarianceLanes, UpdateIsTheKalmanGainAndPosterior) {
   }
 }
 
+// The linear robot's 2x2 filter in the corner of the 4x4 layout (the validation's robots):
+// prediction with its constant F and the padded update agree with the 2x2 Eigen filter, and
+// the padding stays zero.
+TEST(CovarianceLanes, LinearRobotsFilterInTheCornerOfTheLayout) {
+  const Scenario sc = load_scenario_text(scenario_yaml({{"model", "linear2d"}, {"initial_state", "[1.0, 1.0]"}}),
+                                         "fixture.yaml");
+  const RobotDynamics dyn(sc);
+  RandomLanes L(13, 4);
+  std::vector<Cov> expected;
+  for (std::size_t l = 0; l < L.n; ++l) {
+    Cov c = L.get(l).topLeftCorner(2, 2);
+    Cov padded = Cov::Zero(4, 4);
+    padded.topLeftCorner(2, 2) = c;
+    L.set(l, padded);
+    expected.push_back(c);
+  }
+  const double zero[4] = {0, 0, 0, 0};
+  const Cov F = dyn.transition_jacobian(zero);
+  ASSERT_EQ(F.rows(), 2);
+  const double f[2][2] = {{F(0, 0), F(0, 1)}, {F(1, 0), F(1, 1)}};
+  auto p = L.ptrs();
+  predict_covariance_lanes_linear(L.n, p.data(), L.run.data(), f, dyn.process_covariance()(0, 0));
+  const double sigma = 0.2;
+  RandomLanes ref = L;
+  double* e[4] = {L.xh[0].data(), L.xh[1].data(), L.xh[2].data(), L.xh[3].data()};
+  const double* x[4] = {L.x[0].data(), L.x[1].data(), L.x[2].data(), L.x[3].data()};
+  const double* z[4] = {L.z[0].data(), L.z[1].data(), L.z[2].data(), L.z[3].data()};
+  update_covariance_lanes(L.n, e, x, z, p.data(), L.run.data(), sigma);
+  for (std::size_t l = 0; l < L.n; ++l) {
+    Cov P = expected[l];
+    covariance_predict(P, F, dyn.process_covariance());
+    EXPECT_LT((ref.get(l).topLeftCorner(2, 2) - P).cwiseAbs().maxCoeff(), 1e-14) << "lane " << l;
+    const Cov K = covariance_update(P, sigma);
+    Eigen::Vector2d xh(ref.xh[0][l], ref.xh[1][l]);
+    Eigen::Vector2d innov(ref.x[0][l] + sigma * ref.z[0][l] - ref.xh[0][l],
+                          ref.x[1][l] + sigma * ref.z[1][l] - ref.xh[1][l]);
+    xh += K * innov;
+    const Cov got = L.get(l);
+    EXPECT_LT((got.topLeftCorner(2, 2) - P).cwiseAbs().maxCoeff(), 1e-12 * P.cwiseAbs().maxCoeff()) << "lane " << l;
+    EXPECT_EQ(got.bottomRows(2).cwiseAbs().maxCoeff(), 0.0) << "lane " << l;
+    EXPECT_EQ(got.rightCols(2).cwiseAbs().maxCoeff(), 0.0) << "lane " << l;
+    for (int d = 0; d < 2; ++d) EXPECT_NEAR(L.xh[d][l], xh[d], 1e-12) << "lane " << l;
+    for (int d = 2; d < 4; ++d) EXPECT_EQ(L.xh[d][l], ref.xh[d][l]) << "lane " << l;
+  }
+}
+
 TEST(CovarianceLanes, ExactMeasurementIsTakenAsIs) {
   RandomLanes L(9, 3);
   auto p = L.ptrs();

@@ -4,6 +4,7 @@
 #include "validation/closed_loop_robot.h"
 
 #include <cmath>
+#include <map>
 #include <gtest/gtest.h>
 #include <sstream>
 
@@ -136,8 +137,8 @@ TEST(ClosedLoopRobot, HalfPlaneCollisionMatchesTheClosedForm) {
   EXPECT_EQ(r.duration_s.half_width(), 0.0);
 }
 
-// The validation's scalar loop is the abstraction's LawSimulator for one particle with its own
-// covariance (the filter linearized at its own estimate): same streams, same steps, same end.
+// One on-law of one robot is the abstraction's LawSimulator for one particle with its own
+// covariance (the filter linearized at its own estimate), on the validation's streams.
 TEST(ClosedLoopRobot, OneOnLawEqualsTheLawSimulatorWithOneSlot) {
   const Scenario sc = load_scenario_text(
       scenario_yaml({{"waypoints", "[[2.0, 1.6]]"}, {"target", "[[1.5, 1.0], [2.5, 1.0], [2.5, 2.0], [1.5, 2.0]]"},
@@ -156,15 +157,15 @@ TEST(ClosedLoopRobot, OneOnLawEqualsTheLawSimulatorWithOneSlot) {
     b.P = Cov::Zero(b.dim, b.dim);
     b.set_per_particle_covariance(b.P);
     b.nominal = setup.chain.initial;
+    b.stream_offset = static_cast<std::uint32_t>(run);
     LawPhase ph;
     ph.law = 1;
     ph.wx = sc.waypoints[0].x_m;
     ph.wy = sc.waypoints[0].y_m;
     ph.on_after_steps = 0;
     ph.q_target = &setup.chain.law(1).q;
-    const auto lo = static_cast<std::uint32_t>(run);
-    const RandomStream proc(StreamKey{5, lo, 0, kValidationProcessCode}, StreamPurpose::validation);
-    const RandomStream meas(StreamKey{5, lo, 0, kValidationMeasurementCode}, StreamPurpose::validation);
+    const RandomStream proc(StreamKey{5, 0, 0, kValidationProcessCode}, StreamPurpose::validation);
+    const RandomStream meas(StreamKey{5, 0, 0, kValidationMeasurementCode}, StreamPurpose::validation);
     std::vector<std::uint32_t> active = {0};
     ParticleLedger ledger;
     ledger.reset(1);
@@ -173,6 +174,47 @@ TEST(ClosedLoopRobot, OneOnLawEqualsTheLawSimulatorWithOneSlot) {
     EXPECT_EQ(out.steps_total, ledger.steps_total[0]) << "run " << run;
     EXPECT_EQ(out.collided, ledger.collided[0] != 0) << "run " << run;
     EXPECT_EQ(out.timeouts, timeouts) << "run " << run;
+  }
+}
+
+// A robot's outcome is a function of (seed, run index) alone: simulated by itself it ends
+// exactly as inside a block, whatever the other robots of the block drew (a randomized
+// schedule splits the block into groups at every decision point). Unicycle and linear robot.
+TEST(ClosedLoopRobot, ARobotAloneEqualsTheSameRobotInABlock) {
+  for (const char* model : {"unicycle", "linear2d"}) {
+    SCOPED_TRACE(model);
+    std::map<std::string, std::string> keys = {
+        {"waypoints", "[[2.0, 1.6], [2.5, 2.2], [3.0, 2.4], [3.5, 2.7], [4.0, 3.0]]"},
+        {"abstraction", "{particles: 40, seed: 1}"}, {"sigma_w", "0.1"}};
+    if (std::string(model) == "linear2d") {
+      keys["model"] = "linear2d";
+      keys["initial_state"] = "[1.0, 1.0]";
+    }
+    const Scenario sc = load_scenario_text(scenario_yaml(keys), "fixture.yaml");
+    const SimulationSetup setup(sc);
+    const TriangularMdp mdp = build_mdp(sc, quiet_build());
+    Schedule mix(mdp.waypoints());  // every offered action equally likely
+    for (int i = 0; i <= mdp.waypoints(); ++i)
+      for (int j = 0; j <= i; ++j) {
+        const auto& offered = mdp.state(mdp.decision_state(i, j)).choices;
+        for (const Choice& c : offered) mix.set_probability(i, j, c.action, 1.0 / static_cast<double>(offered.size()));
+      }
+    const std::uint64_t first = 100;
+    const std::vector<RobotOutcome> block = simulate_robots(sc, setup, mix, 3, first, 64);
+    std::size_t on_steps = 0, boot_steps = 0;
+    for (std::size_t r = 0; r < block.size(); ++r) {
+      const RobotOutcome alone = simulate_robot(sc, setup, mix, 3, first + r);
+      EXPECT_EQ(alone.steps_total, block[r].steps_total) << "run " << first + r;
+      EXPECT_EQ(alone.steps_boot, block[r].steps_boot) << "run " << first + r;
+      EXPECT_EQ(alone.steps_on, block[r].steps_on) << "run " << first + r;
+      EXPECT_EQ(alone.collided, block[r].collided) << "run " << first + r;
+      EXPECT_EQ(alone.reached_target, block[r].reached_target) << "run " << first + r;
+      EXPECT_EQ(alone.final_i, block[r].final_i) << "run " << first + r;
+      on_steps += block[r].steps_on;
+      boot_steps += block[r].steps_boot;
+    }
+    EXPECT_GT(on_steps, 0u);  // the mix really used every action
+    EXPECT_GT(boot_steps, 0u);
   }
 }
 
