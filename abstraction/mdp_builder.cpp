@@ -66,15 +66,41 @@ class DiagonalBuilder {
                                          survivors(ledger, N), mdp.coll(), &ledger, mdp));
       }
       const int m = setup_.chain.sbo_target(i, setup_.boot_steps);
-      if (i > j && m > 0) {  // sbo: odometry while booting, then on until law m's trigger
-        BeliefParticles c = b;
-        std::vector<std::uint32_t> active = all_slots(N);
-        ledger.reset(N);
-        std::uint64_t step_counter = 0;
+      const bool sbo = i > j && m > 0;
+      // While the module boots the robot drives exactly as under `off`, so when the boot outlasts
+      // law i+1 the sbo goes on from the off-law's particles (common random numbers) instead of
+      // simulating law i+1 twice; otherwise it starts from B~_i^j itself.
+      const bool sbo_continues_off = sbo && m > i + 1;
+      BeliefParticles c;
+      if (sbo && !sbo_continues_off) c = b;
+      // off: law i+1 for Delta t_{i+1} with odometry only; the survivors become s_{i+1}^j.
+      std::vector<std::uint32_t> active = all_slots(N);
+      ledger.reset(N);
+      std::uint64_t step_counter = 0;
+      steps += setup_.simulator.run(b, phase(i + 1), stream(j, i, kOff, StreamPurpose::process),
+                                    stream(j, i, kOff, StreamPurpose::measurement), step_counter, active,
+                                    ledger, &timeouts_here);
+      if (sbo) {  // sbo: odometry while booting, then on until law m's trigger
+        std::vector<std::uint32_t> sbo_active;
+        ParticleLedger sbo_ledger;
+        std::uint64_t sbo_counter = 0;
         int boot_left = setup_.boot_steps;
+        int first_law = i + 1;
+        if (sbo_continues_off) {
+          c = b;
+          sbo_active = active;
+          sbo_ledger = ledger;
+          sbo_ledger.steps_boot = sbo_ledger.steps_total;
+          sbo_counter = step_counter;
+          boot_left -= setup_.chain.law(i + 1).delta_steps;
+          first_law = i + 2;
+        } else {
+          sbo_active = all_slots(N);
+          sbo_ledger.reset(N);
+        }
         const RandomStream proc = stream(j, i, kSbo, StreamPurpose::process);
         const RandomStream meas = stream(j, i, kSbo, StreamPurpose::measurement);
-        for (int k = i + 1; k <= m && !active.empty(); ++k) {
+        for (int k = first_law; k <= m && !sbo_active.empty(); ++k) {
           LawPhase ph = phase(k);
           ph.booting = true;
           if (k < m) {
@@ -82,18 +108,12 @@ class DiagonalBuilder {
           } else {
             ph.on_after_steps = boot_left;
           }
-          steps += setup_.simulator.run(c, ph, proc, meas, step_counter, active, ledger, &timeouts_here);
+          steps += setup_.simulator.run(c, ph, proc, meas, sbo_counter, sbo_active, sbo_ledger, &timeouts_here);
         }
-        st.choices.push_back(make_choice(Action::sbo, mdp.decision_state(m, m),
-                                         survivors(ledger, N), mdp.coll(), &ledger, mdp));
+        st.choices.push_back(make_choice(Action::sbo, mdp.decision_state(m, m), survivors(sbo_ledger, N), mdp.coll(),
+                                         &sbo_ledger, mdp));
       }
-      {  // off: law i+1 for Delta t_{i+1} with odometry only; the survivors become s_{i+1}^j
-        std::vector<std::uint32_t> active = all_slots(N);
-        ledger.reset(N);
-        std::uint64_t step_counter = 0;
-        steps += setup_.simulator.run(b, phase(i + 1), stream(j, i, kOff, StreamPurpose::process),
-                                      stream(j, i, kOff, StreamPurpose::measurement), step_counter,
-                                      active, ledger, &timeouts_here);
+      {
         const std::uint64_t k = survivors(ledger, N);
         st.choices.push_back(make_choice(Action::off, mdp.decision_state(i + 1, j), k, mdp.coll(),
                                          &ledger, mdp));

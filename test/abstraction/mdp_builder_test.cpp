@@ -240,6 +240,36 @@ TEST(MdpBuilder, OnChainChangesOnlyTheLaterDiagonalsAndIsThreadIndependent) {
   EXPECT_TRUE(later_differs) << "the on-chain must start the diagonals j > 0 from other particles";
 }
 
+// While the module boots the robot drives as under `off`, so an sbo whose boot outlasts law
+// i+1 continues the off-law's own particles: every particle the off-law loses the sbo loses too
+// (with independent streams either could lose more), and it spends at least as long.
+TEST(MdpBuilder, SboContinuesTheOffLawsParticlesThroughTheFirstBootingLaw) {
+  const Scenario sc = load_scenario_text(
+      scenario_yaml({{"abstraction", "{particles: 400, seed: 2}"}, {"sigma_w", "0.15"},
+                     {"waypoints", "[[1.6, 1.3], [2.2, 1.6], [2.6, 1.9], [3.1, 2.4], [3.6, 2.7], [4.0, 3.0]]"}}),
+      "fixture.yaml");
+  const SimulationSetup setup(sc);
+  const TriangularMdp mdp = build_mdp(sc, quiet());
+  int shared = 0, lossy = 0;
+  for (int j = 0; j <= mdp.waypoints(); ++j)
+    for (int i = j + 1; i < mdp.waypoints(); ++i) {
+      const int m = setup.chain.sbo_target(i, setup.boot_steps);
+      if (m <= i + 1) continue;
+      const MdpState& st = mdp.state(mdp.decision_state(i, j));
+      const Choice* off = find_choice(st, Action::off);
+      const Choice* sbo = find_choice(st, Action::sbo);
+      ASSERT_NE(off, nullptr);
+      ASSERT_NE(sbo, nullptr);
+      ++shared;
+      const std::uint64_t off_lost = count_to(*off, mdp.coll()), sbo_lost = count_to(*sbo, mdp.coll());
+      EXPECT_GE(sbo_lost, off_lost) << "s_" << i << "^" << j;
+      EXPECT_GE(sbo->duration_s, off->duration_s) << "s_" << i << "^" << j;
+      lossy += off_lost > 0 ? 1 : 0;
+    }
+  EXPECT_GT(shared, 0) << "the fixture must have an sbo that spans several laws";
+  EXPECT_GT(lossy, 0) << "the fixture must lose particles in some off-law";
+}
+
 TEST(MdpBuilder, ZeroNoiseThroughAWallCollidesSurelyAndLaterStatesAreUnreachable) {
   // The straight segment from waypoint 1 to waypoint 2 crosses the wall at x in [2.9, 3.1].
   Scenario sc = load_scenario_text(
