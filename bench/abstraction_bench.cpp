@@ -69,7 +69,7 @@ void build(benchmark::State& state, const std::string& scenario) {
   state.counters["build_s"] = stats.build_time_s;
 }
 
-BENCHMARK_CAPTURE(kernel, unicycle_per_particle, std::string("tiny"), true)->Arg(10000)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(kernel, unicycle_per_particle, std::string("tiny"), true)->Arg(512)->Arg(2048)->Arg(10000)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(kernel, unicycle_shared, std::string("tiny"), false)->Arg(10000)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(kernel, rover_per_particle, std::string("rover"), true)->Arg(10000)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(kernel, rover_shared, std::string("rover"), false)->Arg(10000)->Unit(benchmark::kMillisecond);

@@ -37,5 +37,5 @@ trajectory:
      [7.7, 3.6], [8.2, 3.6], [8.7, 3.6], [8.7, 4.15], [8.7, 4.7]]
 localization_module: {boot_time_s: 5.0, boot_energy_j: 40.0, on_power_w: 8.0}
 power: {base_w: 40.0}
-abstraction: {particles: 10000, seed: 1}
+abstraction: {particles: 10000, seed: 1, belief: on-chain}  # B~_i where the on-law leaves its robots (docs/validation.md)
 objectives: [P_targ, P_coll, E_energy]

@@ -42,5 +42,5 @@ trajectory:
      [8.0, 7.85], [8.233, 8.133], [8.467, 8.417], [8.7, 8.7]]
 localization_module: {boot_time_s: 5.0, boot_energy_j: 40.0, on_power_w: 8.0}
 power: {base_w: 42.0}
-abstraction: {particles: 10000, seed: 1}
+abstraction: {particles: 10000, seed: 1, belief: on-chain}  # B~_i where the on-law leaves its robots (docs/validation.md)
 objectives: [P_targ, P_coll, E_energy]
