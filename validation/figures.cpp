@@ -1,11 +1,16 @@
 #include "validation/figures.h"
 
+#include <algorithm>
+#include <atomic>
 #include <cstdlib>
 #include <fcntl.h>
 #include <filesystem>
 #include <fmt/format.h>
+#include <fstream>
+#include <iterator>
 #include <spawn.h>
 #include <sys/wait.h>
+#include <thread>
 #include <unistd.h>
 
 #include "common/atomic_file.h"
@@ -164,46 +169,77 @@ FigureSet make_run_figures(const Scenario& sc, const ParetoReport& report,
   fs::create_directories(fig);
   write_workspace_data(sc, fig.string());
   write_front_data(report, fig.string());
-  const std::string log = (fig / "gnuplot.log").string();
   const std::string scripts = gnuplot_scripts_dir();
   if (!gnuplot_available()) {
     set.notes.push_back("gnuplot not found in PATH: figures skipped (data files are in figures/)");
     return set;
   }
-  auto run = [&](const std::string& script, std::vector<std::string> vars, const std::vector<std::string>& made) {
-    for (const char* fmt : {"svg", "png"}) {
-      std::vector<std::string> v = vars;
-      v.push_back(std::string("fmt='") + fmt + "'");
-      for (std::string& a : v) {
+  // One gnuplot process per figure and format. They are independent, so they run side by side;
+  // each writes its own log, and the logs are joined into figures/gnuplot.log in job order.
+  struct Job {
+    std::string script;
+    std::vector<std::string> vars;
+    std::vector<std::string> made;
+    std::string format;
+    GnuplotResult result;
+  };
+  std::vector<Job> jobs;
+  auto add = [&](const std::string& script, const std::vector<std::string>& vars, const std::vector<std::string>& made) {
+    for (const char* format : {"svg", "png"}) {
+      Job job{script, vars, made, format, {}};
+      job.vars.push_back(std::string("fmt='") + format + "'");
+      for (std::string& a : job.vars) {
         const auto pos = a.find("@EXT@");
-        if (pos != std::string::npos) a.replace(pos, 5, fmt);
+        if (pos != std::string::npos) a.replace(pos, 5, format);
       }
-      const GnuplotResult r = run_gnuplot((fs::path(scripts) / script).string(), v, fig.string(),
-                                          (fig / "gnuplot.log").string());
-      if (!r.ok) {
-        set.notes.push_back(r.message);
-        return;
-      }
-      for (const std::string& m : made) set.files.push_back("figures/" + m + "." + fmt);
+      jobs.push_back(std::move(job));
     }
   };
-  (void)log;
   const Workspace& w = sc.workspace;
   for (const ValidationResult& r : results) {
     const std::string base = "workspace_" + r.name;
-    run("workspace.gp",
+    add("workspace.gp",
         {"datadir=" + gnuplot_quote(fig.string()), "runs=" + gnuplot_quote((out / "trajectories" / (r.name + ".dat")).string()),
          "out=" + gnuplot_quote(base + ".@EXT@"),
          "title=" + gnuplot_quote(fmt::format("{}: {} closed-loop runs under {}", sc.name, r.trajectories.size(), r.name)),
          fmt::format("xmin={}; xmax={}; ymin={}; ymax={}", w.x_min_m, w.x_max_m, w.y_min_m, w.y_max_m)},
         {base});
   }
-  run("pareto_front.gp",
+  add("pareto_front.gp",
       {"front=" + gnuplot_quote((fig / "front.dat").string()),
        "refs=" + gnuplot_quote((fig / "front_references.dat").string()), "out='pareto'",
        "cols=" + gnuplot_quote(front_columns(report.front.objectives)),
        "names=" + gnuplot_quote(front_names(report.front.objectives)), "title=" + gnuplot_quote(sc.name)},
       {"pareto_3d", "pareto_projections"});
+
+  auto part_log = [&](std::size_t k) { return (fig / fmt::format("gnuplot.log.part{}", k)).string(); };
+  std::atomic<std::size_t> next{0};
+  auto worker = [&]() {
+    for (std::size_t k; (k = next.fetch_add(1)) < jobs.size();)
+      jobs[k].result = run_gnuplot((fs::path(scripts) / jobs[k].script).string(), jobs[k].vars, fig.string(), part_log(k));
+  };
+  const unsigned threads = std::max(1u, std::min(2u, std::thread::hardware_concurrency()));
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+
+  const std::string log = (fig / "gnuplot.log").string();
+  std::string joined;
+  for (std::size_t k = 0; k < jobs.size(); ++k) {
+    const Job& job = jobs[k];
+    joined += fmt::format("# {} ({})\n", job.script, job.format);
+    std::ifstream in(part_log(k), std::ios::binary);
+    joined.append(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    std::error_code ec;
+    fs::remove(part_log(k), ec);
+    if (!job.result.ok) {
+      set.notes.push_back(job.result.ran ? "gnuplot failed on " + job.script + " (log: " + log + ")" : job.result.message);
+      continue;
+    }
+    for (const std::string& m : job.made) set.files.push_back("figures/" + m + "." + job.format);
+  }
+  write_file_atomically(log, joined);
   return set;
 }
 

@@ -93,6 +93,15 @@ TEST_F(RunCommand, WritesEveryDocumentedFile) {
     for (const char* f : {"figures/workspace_sigma_on.svg", "figures/workspace_tradeoff.png", "figures/pareto_3d.svg",
                           "figures/pareto_projections.png"})
       EXPECT_TRUE(fs::exists(fs::path(dir_) / f)) << f;
+    // The gnuplot jobs run side by side; their logs are joined in job order, none left behind.
+    const std::string log = slurp(fs::path(dir_) / "figures" / "gnuplot.log");
+    std::size_t headers = 0;
+    for (std::size_t at = 0; (at = log.find("# ", at)) != std::string::npos; ++at)
+      if (at == 0 || log[at - 1] == '\n') ++headers;
+    EXPECT_EQ(headers, 10u) << "4 workspace figures and the front, each as SVG and PNG:\n" << log;
+    EXPECT_EQ(log.find("# workspace.gp (svg)"), 0u);
+    for (const auto& e : fs::directory_iterator(fs::path(dir_) / "figures"))
+      EXPECT_EQ(e.path().filename().string().find("gnuplot.log.part"), std::string::npos) << e.path();
   }
 }
 
