@@ -200,55 +200,75 @@ TEST(CovarianceLanes, TriggerNeedsBothConditionsAndARunningLane) {
   EXPECT_EQ(std::vector<unsigned char>(stop), (std::vector<unsigned char>{1, 0, 0, 0}));
 }
 
-// A lane's arithmetic is its own: 41 particles in one call give, bit for bit, what each particle
-// gives alone (lane compaction, padding and vector width do not matter).
+// A lane's arithmetic is its own: n particles in one call give, bit for bit, what each particle
+// gives alone (lane compaction, padding, vector width and, above 2048 particles, the tiles do not
+// matter), and the belief's shared state (sensor clock, step counter) ends where the longest
+// single run ends.
 TEST(CovarianceLanes, KernelGivesEachParticleWhatItGetsAlone) {
   const Scenario sc = load_scenario_text(scenario_yaml(), "fixture.yaml");
   const SimulationSetup setup(sc);
-  const std::size_t n = 41;
-  auto belief = [&](std::size_t size) {
-    BeliefParticles b;
-    b.resize(4, size);
-    b.P = setup.chain.law(1).q;
-    b.set_per_particle_covariance(b.P);
-    b.nominal = setup.chain.law(1).belief_mean;
-    return b;
-  };
-  BeliefParticles all = belief(n);
-  std::mt19937_64 gen(5);
-  std::normal_distribution<double> normal;
-  for (std::size_t k = 0; k < n; ++k)
-    for (int d = 0; d < 4; ++d) {
-      all.xh[d][k] = setup.chain.law(1).belief_mean[static_cast<std::size_t>(d)];
-      all.x[d][k] = all.xh[d][k] + 0.02 * normal(gen);
+  for (const std::size_t n : {std::size_t{41}, std::size_t{5000}}) {
+    SCOPED_TRACE(n);
+    const std::size_t stride = n > 100 ? 37 : 1;
+    auto belief = [&](std::size_t size) {
+      BeliefParticles b;
+      b.resize(4, size);
+      b.P = setup.chain.law(1).q;
+      b.set_per_particle_covariance(b.P);
+      b.nominal = setup.chain.law(1).belief_mean;
+      return b;
+    };
+    BeliefParticles all = belief(n);
+    std::mt19937_64 gen(5);
+    std::normal_distribution<double> normal;
+    for (std::size_t k = 0; k < n; ++k)
+      for (int d = 0; d < 4; ++d) {
+        all.xh[d][k] = setup.chain.law(1).belief_mean[static_cast<std::size_t>(d)];
+        all.x[d][k] = all.xh[d][k] + 0.02 * normal(gen);
+      }
+    const BeliefParticles start = all;
+    LawPhase ph;
+    ph.law = 2;
+    ph.wx = sc.waypoints[1].x_m;
+    ph.wy = sc.waypoints[1].y_m;
+    ph.on_after_steps = 0;
+    ph.q_target = &setup.chain.law(2).q;
+    const RandomStream proc(StreamKey{9, 1, 1, 1}, StreamPurpose::process);
+    const RandomStream meas(StreamKey{9, 1, 1, 1}, StreamPurpose::measurement);
+    std::vector<std::uint32_t> active(n);
+    for (std::size_t k = 0; k < n; ++k) active[k] = static_cast<std::uint32_t>(k);
+    ParticleLedger ledger;
+    ledger.reset(n);
+    std::uint64_t step = 0;
+    setup.simulator.run(all, ph, proc, meas, step, active, ledger, nullptr);
+    std::uint64_t longest = 0;
+    int clock_of_longest = -1;
+    for (std::size_t k = 0; k < n; k += stride) {
+      // The same particle in the same slot (its random numbers are keyed by slot), alone.
+      BeliefParticles one = start;
+      std::vector<std::uint32_t> only = {static_cast<std::uint32_t>(k)};
+      ParticleLedger lk;
+      lk.reset(n);
+      std::uint64_t s = 0;
+      setup.simulator.run(one, ph, proc, meas, s, only, lk, nullptr);
+      EXPECT_EQ(lk.steps_total[k], ledger.steps_total[k]) << "particle " << k;
+      EXPECT_EQ(lk.collided[k], ledger.collided[k]) << "particle " << k;
+      for (int d = 0; d < 4; ++d) EXPECT_EQ(one.xh[d][k], all.xh[d][k]) << "particle " << k;
+      for (int e = 0; e < kCovEntries; ++e) EXPECT_EQ(one.p[e][k], all.p[e][k]) << "particle " << k;
+      if (s > longest) {
+        longest = s;
+        clock_of_longest = one.steps_since_measurement;
+      }
     }
-  const BeliefParticles start = all;
-  LawPhase ph;
-  ph.law = 2;
-  ph.wx = sc.waypoints[1].x_m;
-  ph.wy = sc.waypoints[1].y_m;
-  ph.on_after_steps = 0;
-  ph.q_target = &setup.chain.law(2).q;
-  const RandomStream proc(StreamKey{9, 1, 1, 1}, StreamPurpose::process);
-  const RandomStream meas(StreamKey{9, 1, 1, 1}, StreamPurpose::measurement);
-  std::vector<std::uint32_t> active(n);
-  for (std::size_t k = 0; k < n; ++k) active[k] = static_cast<std::uint32_t>(k);
-  ParticleLedger ledger;
-  ledger.reset(n);
-  std::uint64_t step = 0;
-  setup.simulator.run(all, ph, proc, meas, step, active, ledger, nullptr);
-  for (std::size_t k = 0; k < n; ++k) {
-    // The same particle in the same slot (its random numbers are keyed by slot), alone.
-    BeliefParticles one = start;
-    std::vector<std::uint32_t> only = {static_cast<std::uint32_t>(k)};
-    ParticleLedger lk;
-    lk.reset(n);
-    std::uint64_t s = 0;
-    setup.simulator.run(one, ph, proc, meas, s, only, lk, nullptr);
-    EXPECT_EQ(lk.steps_total[k], ledger.steps_total[k]) << "particle " << k;
-    EXPECT_EQ(lk.collided[k], ledger.collided[k]) << "particle " << k;
-    for (int d = 0; d < 4; ++d) EXPECT_EQ(one.xh[d][k], all.xh[d][k]) << "particle " << k;
-    for (int e = 0; e < kCovEntries; ++e) EXPECT_EQ(one.p[e][k], all.p[e][k]) << "particle " << k;
+    EXPECT_GE(step, longest);
+    if (stride == 1) {
+      EXPECT_EQ(step, longest);
+      EXPECT_EQ(all.steps_since_measurement, clock_of_longest);
+    }
+    // Every particle's steps were counted once: the law ran as long as its longest particle.
+    std::uint32_t most = 0;
+    for (std::size_t k = 0; k < n; ++k) most = std::max(most, ledger.steps_total[k]);
+    EXPECT_EQ(step, most);
   }
 }
 
