@@ -16,6 +16,17 @@ namespace tradeoff {
 namespace {
 
 constexpr std::size_t kLaneBlock = 8;
+// Particles simulated together through a whole law: enough lanes for the vector loops, few
+// enough that their arrays stay in the core's cache (about 180 bytes per particle).
+constexpr std::size_t kTileParticles = 512;
+
+// What the particles of a belief share while a law runs.
+struct BeliefShared {
+  int steps_since_measurement;
+  Cov P;
+  std::array<double, kMaxStateDim> nominal;
+  std::uint64_t step_counter;
+};
 
 struct Lanes {
   std::size_t count = 0;  // padded size
@@ -225,6 +236,42 @@ std::uint64_t LawSimulator::run(BeliefParticles& b, const LawPhase& phase,
                                 std::uint64_t& step_counter, std::vector<std::uint32_t>& active,
                                 ParticleLedger& ledger, std::uint64_t* timeouts,
                                 StepObserver* observer) const {
+  if (active.size() <= kTileParticles)
+    return run_tile(b, phase, process_noise, measurement_noise, step_counter, active, ledger, timeouts, observer);
+  // Tile by tile, so that a tile's lanes stay in cache for the whole law. Particles never
+  // interact, and what they share (sensor clock, shared covariance, nominal, step counter) is a
+  // function of the number of steps run alone, so every tile starts from the same shared state
+  // and the belief ends with that of the tile that ran longest: exactly the state one pass over
+  // all particles would leave (it runs until its last particle stops).
+  const BeliefShared start{b.steps_since_measurement, b.P, b.nominal, step_counter};
+  BeliefShared longest = start;
+  std::uint64_t particle_steps = 0;
+  std::vector<std::uint32_t> survivors, tile;
+  for (std::size_t begin = 0; begin < active.size(); begin += kTileParticles) {
+    const std::size_t end = std::min(active.size(), begin + kTileParticles);
+    tile.assign(active.begin() + static_cast<std::ptrdiff_t>(begin), active.begin() + static_cast<std::ptrdiff_t>(end));
+    b.steps_since_measurement = start.steps_since_measurement;
+    b.P = start.P;
+    b.nominal = start.nominal;
+    std::uint64_t counter = start.step_counter;
+    particle_steps += run_tile(b, phase, process_noise, measurement_noise, counter, tile, ledger, timeouts, observer);
+    survivors.insert(survivors.end(), tile.begin(), tile.end());
+    if (counter > longest.step_counter) longest = {b.steps_since_measurement, b.P, b.nominal, counter};
+  }
+  b.steps_since_measurement = longest.steps_since_measurement;
+  b.P = longest.P;
+  b.nominal = longest.nominal;
+  step_counter = longest.step_counter;
+  active = std::move(survivors);
+  return particle_steps;
+}
+
+std::uint64_t LawSimulator::run_tile(BeliefParticles& b, const LawPhase& phase,
+                                     const RandomStream& process_noise,
+                                     const RandomStream& measurement_noise,
+                                     std::uint64_t& step_counter, std::vector<std::uint32_t>& active,
+                                     ParticleLedger& ledger, std::uint64_t* timeouts,
+                                     StepObserver* observer) const {
   const int dim = dyn_.dim();
   const bool own_p = b.per_particle_covariance();
   const int cov_entries = own_p ? kCovEntries : 0;

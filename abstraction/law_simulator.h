@@ -78,6 +78,12 @@ class LawSimulator {
   int timeout_steps() const { return timeout_steps_; }
 
  private:
+  // run() for at most kTileParticles particles: the whole law for one tile of lanes.
+  std::uint64_t run_tile(BeliefParticles& b, const LawPhase& phase, const RandomStream& process_noise,
+                         const RandomStream& measurement_noise, std::uint64_t& step_counter,
+                         std::vector<std::uint32_t>& active, ParticleLedger& ledger, std::uint64_t* timeouts,
+                         StepObserver* observer) const;
+
   const RobotDynamics& dyn_;
   const CollisionMap& coll_;
   SensorTiming sensors_;

@@ -201,8 +201,9 @@ TEST(CovarianceLanes, TriggerNeedsBothConditionsAndARunningLane) {
 }
 
 // A lane's arithmetic is its own: n particles in one call give, bit for bit, what each particle
-// gives alone (lane compaction, padding and vector width do not matter), and the belief's shared
-// state (sensor clock, step counter) ends where the longest single run ends.
+// gives alone (lane compaction, padding, vector width and, above 512 particles, the tiles do not
+// matter), and the belief's shared state (sensor clock, step counter) ends where the longest
+// single run ends.
 TEST(CovarianceLanes, KernelGivesEachParticleWhatItGetsAlone) {
   const Scenario sc = load_scenario_text(scenario_yaml(), "fixture.yaml");
   const SimulationSetup setup(sc);
