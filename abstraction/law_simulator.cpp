@@ -58,8 +58,9 @@ struct Lanes {
 
 std::size_t padded(std::size_t n) { return (n + kLaneBlock - 1) / kLaneBlock * kLaneBlock; }
 
-// noise[d][l] = standard normals for (slot[l] + offset, step) of `stream`, all lanes at once.
-void draw_normals(Lanes& L, const RandomStream& stream, std::uint32_t step, std::uint32_t offset) {
+// noise[d][l] = standard normals for (slot[l] + offset, step) of `stream`, all lanes at once;
+// only noise[0..1] when `dim` is 2 (the other two would be multiplied by zero).
+void draw_normals(Lanes& L, const RandomStream& stream, std::uint32_t step, std::uint32_t offset, int dim) {
   const std::size_t n = L.count;
   const auto key = stream.key();
   const std::uint32_t w2 = stream.word2(), w3 = stream.word3();
@@ -80,6 +81,10 @@ void draw_normals(Lanes& L, const RandomStream& stream, std::uint32_t step, std:
   double* __restrict n1 = L.noise[1].data();
   double* __restrict n2 = L.noise[2].data();
   double* __restrict n3 = L.noise[3].data();
+  if (dim <= 2) {
+    for (std::size_t l = 0; l < n; ++l) box_muller(r0[l], r1[l], n0[l], n1[l]);
+    return;
+  }
   for (std::size_t l = 0; l < n; ++l) {
     box_muller(r0[l], r1[l], n0[l], n1[l]);
     box_muller(r2[l], r3[l], n2[l], n3[l]);
@@ -360,7 +365,7 @@ std::uint64_t LawSimulator::run_tile(BeliefParticles& b, const LawPhase& phase,
 
     for (std::size_t l = 0; l < L.count; ++l) L.steps[l] += L.running[l] > 0.0 ? 1 : 0;
     particle_steps += running;
-    draw_normals(L, process_noise, static_cast<std::uint32_t>(step_counter), b.stream_offset);
+    draw_normals(L, process_noise, static_cast<std::uint32_t>(step_counter), b.stream_offset, dim);
     step_lanes(L, dyn_, phase.wx, phase.wy);
     if (observer)
       for (std::size_t l = 0; l < L.count; ++l)
@@ -380,7 +385,7 @@ std::uint64_t LawSimulator::run_tile(BeliefParticles& b, const LawPhase& phase,
     if (++b.steps_since_measurement >= period) {
       b.steps_since_measurement = 0;
       measured = true;
-      draw_normals(L, measurement_noise, static_cast<std::uint32_t>(step_counter), b.stream_offset);
+      draw_normals(L, measurement_noise, static_cast<std::uint32_t>(step_counter), b.stream_offset, dim);
       if (own_p) {
         measure_lanes_own_covariance(L, pl, sigma);
       } else {
