@@ -77,7 +77,7 @@ class DiagonalBuilder {
       std::vector<std::uint32_t> active = all_slots(N);
       ledger.reset(N);
       std::uint64_t step_counter = 0;
-      steps += setup_.simulator.run(b, phase(i + 1), stream(j, i, kOff, StreamPurpose::process),
+      steps += setup_.simulator.run(b, setup_.law_phase(i + 1), stream(j, i, kOff, StreamPurpose::process),
                                     stream(j, i, kOff, StreamPurpose::measurement), step_counter, active,
                                     ledger, &timeouts_here);
       if (sbo) {  // sbo: odometry while booting, then on until law m's trigger
@@ -101,7 +101,7 @@ class DiagonalBuilder {
         const RandomStream proc = stream(j, i, kSbo, StreamPurpose::process);
         const RandomStream meas = stream(j, i, kSbo, StreamPurpose::measurement);
         for (int k = first_law; k <= m && !sbo_active.empty(); ++k) {
-          LawPhase ph = phase(k);
+          LawPhase ph = setup_.law_phase(k);
           ph.booting = true;
           if (k < m) {
             boot_left -= ph.fixed_steps;
@@ -169,7 +169,7 @@ class DiagonalBuilder {
     std::vector<std::uint32_t> active = all_slots(n_particles_);
     ledger.reset(n_particles_);
     std::uint64_t step_counter = 0;
-    LawPhase ph = phase(i + 1);
+    LawPhase ph = setup_.law_phase(i + 1);
     ph.on_after_steps = 0;
     return setup_.simulator.run(c, ph, stream(i, i, kOn, StreamPurpose::process),
                                 stream(i, i, kOn, StreamPurpose::measurement), step_counter, active, ledger,
@@ -179,17 +179,6 @@ class DiagonalBuilder {
   RandomStream stream(int j, int i, std::uint32_t code, StreamPurpose purpose) const {
     return RandomStream(StreamKey{seed_, static_cast<std::uint32_t>(j), static_cast<std::uint32_t>(i), code},
                         purpose);
-  }
-
-  LawPhase phase(int law) const {
-    LawPhase ph;
-    ph.law = law;
-    const Point2 w = sc_.waypoints[static_cast<std::size_t>(law - 1)];
-    ph.wx = w.x_m;
-    ph.wy = w.y_m;
-    ph.fixed_steps = setup_.chain.law(law).delta_steps;
-    ph.q_target = &setup_.chain.law(law).q;
-    return ph;
   }
 
   static std::vector<std::uint32_t> all_slots(std::size_t n) {

@@ -21,6 +21,18 @@ SimulationSetup::SimulationSetup(const Scenario& sc)
       simulator(dynamics, collision, sensors, sc.controller.eps_mean_m, sc.controller.eps_var,
                 static_cast<int>(std::lround(sc.controller.timeout_s / sc.dt_s))),
       chain(compute_nominal_chain(sc, dynamics, sensors)),
-      boot_steps(static_cast<int>(std::lround(sc.localization_module.boot_time_s / sc.dt_s))) {}
+      boot_steps(static_cast<int>(std::lround(sc.localization_module.boot_time_s / sc.dt_s))),
+      waypoints(sc.waypoints) {}
+
+LawPhase SimulationSetup::law_phase(int law) const {
+  LawPhase ph;
+  ph.law = law;
+  const Point2 w = waypoints[static_cast<std::size_t>(law - 1)];
+  ph.wx = w.x_m;
+  ph.wy = w.y_m;
+  ph.fixed_steps = chain.law(law).delta_steps;
+  ph.q_target = &chain.law(law).q;
+  return ph;
+}
 
 }  // namespace tradeoff

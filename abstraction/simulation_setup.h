@@ -3,6 +3,8 @@
 // law simulator and the nominal chain (Delta t_i, B~_i, Q_i). Immutable; share it across threads.
 #pragma once
 
+#include <vector>
+
 #include "abstraction/collision_map.h"
 #include "abstraction/law_simulator.h"
 #include "abstraction/nominal_chain.h"
@@ -23,12 +25,17 @@ struct SimulationSetup {
   SimulationSetup(const SimulationSetup&) = delete;
   SimulationSetup& operator=(const SimulationSetup&) = delete;
 
+  // Law `law` (1..n) as the kernel runs it: toward x~_law for its nominal Delta t, with Q_law for
+  // the trigger; localization off (callers set on_after_steps and booting).
+  LawPhase law_phase(int law) const;
+
   RobotDynamics dynamics;
   CollisionMap collision;
   SensorTiming sensors;
   LawSimulator simulator;
   NominalChain chain;
   int boot_steps;  // T_boot / dt
+  std::vector<Point2> waypoints;  // x~_1 .. x~_n
 };
 
 }  // namespace tradeoff

@@ -162,17 +162,6 @@ std::vector<RobotOutcome> simulate_robots(const Scenario& sc, const SimulationSe
   TraceObserver observer(recorders);
   StepObserver* const watch = recorders.empty() ? nullptr : &observer;
 
-  auto phase = [&](int law) {
-    LawPhase ph;
-    ph.law = law;
-    const Point2 w = sc.waypoints[static_cast<std::size_t>(law - 1)];
-    ph.wx = w.x_m;
-    ph.wy = w.y_m;
-    ph.fixed_steps = setup.chain.law(law).delta_steps;
-    ph.q_target = &setup.chain.law(law).q;
-    return ph;
-  };
-
   std::vector<RobotOutcome> out(count);
   std::vector<Cursor> cursor(count);
   std::vector<Pending> here;
@@ -216,17 +205,17 @@ std::vector<RobotOutcome> simulate_robots(const Scenario& sc, const SimulationSe
       active = group;
       int next_i = i + 1, next_j = first.j;
       if (first.action == Action::on) {
-        LawPhase ph = phase(i + 1);
+        LawPhase ph = setup.law_phase(i + 1);
         ph.on_after_steps = 0;
         setup.simulator.run(b, ph, proc, meas, step_counter, active, ledger, &timeouts_ignored, watch);
         next_j = i + 1;
       } else if (first.action == Action::off) {
-        setup.simulator.run(b, phase(i + 1), proc, meas, step_counter, active, ledger, &timeouts_ignored, watch);
+        setup.simulator.run(b, setup.law_phase(i + 1), proc, meas, step_counter, active, ledger, &timeouts_ignored, watch);
       } else {  // sbo: odometry while booting, then on until law m's trigger
         const int m = setup.chain.sbo_target(i, setup.boot_steps);
         int boot_left = setup.boot_steps;
         for (int k = i + 1; k <= m && !active.empty(); ++k) {
-          LawPhase ph = phase(k);
+          LawPhase ph = setup.law_phase(k);
           ph.booting = true;
           if (k < m)
             boot_left -= ph.fixed_steps;
