@@ -65,12 +65,12 @@ class DiagonalBuilder {
         st.choices.push_back(make_choice(Action::on, mdp.decision_state(i + 1, i + 1),
                                          survivors(ledger, N), mdp.coll(), &ledger, mdp));
       }
-      const int m = setup_.chain.sbo_target(i, setup_.boot_steps);
-      const bool sbo = i > j && m > 0;
+      const bool sbo = setup_.offers_sbo(i, j);
+      const std::vector<LawPhase> sbo_laws = sbo ? setup_.sbo_phases(i) : std::vector<LawPhase>{};
       // While the module boots the robot drives exactly as under `off`, so when the boot outlasts
       // law i+1 the sbo goes on from the off-law's particles (common random numbers) instead of
       // simulating law i+1 twice; otherwise it starts from B~_i^j itself.
-      const bool sbo_continues_off = sbo && m > i + 1;
+      const bool sbo_continues_off = sbo_laws.size() > 1;
       BeliefParticles c;
       if (sbo && !sbo_continues_off) c = b;
       // off: law i+1 for Delta t_{i+1} with odometry only; the survivors become s_{i+1}^j.
@@ -84,33 +84,24 @@ class DiagonalBuilder {
         std::vector<std::uint32_t> sbo_active;
         ParticleLedger sbo_ledger;
         std::uint64_t sbo_counter = 0;
-        int boot_left = setup_.boot_steps;
-        int first_law = i + 1;
+        std::size_t first = 0;
         if (sbo_continues_off) {
           c = b;
           sbo_active = active;
           sbo_ledger = ledger;
           sbo_ledger.steps_boot = sbo_ledger.steps_total;
           sbo_counter = step_counter;
-          boot_left -= setup_.chain.law(i + 1).delta_steps;
-          first_law = i + 2;
+          first = 1;
         } else {
           sbo_active = all_slots(N);
           sbo_ledger.reset(N);
         }
         const RandomStream proc = stream(j, i, kSbo, StreamPurpose::process);
         const RandomStream meas = stream(j, i, kSbo, StreamPurpose::measurement);
-        for (int k = first_law; k <= m && !sbo_active.empty(); ++k) {
-          LawPhase ph = setup_.law_phase(k);
-          ph.booting = true;
-          if (k < m) {
-            boot_left -= ph.fixed_steps;
-          } else {
-            ph.on_after_steps = boot_left;
-          }
-          steps += setup_.simulator.run(c, ph, proc, meas, sbo_counter, sbo_active, sbo_ledger, &timeouts_here);
-        }
-        st.choices.push_back(make_choice(Action::sbo, mdp.decision_state(m, m), survivors(sbo_ledger, N), mdp.coll(),
+        for (std::size_t k = first; k < sbo_laws.size() && !sbo_active.empty(); ++k)
+          steps += setup_.simulator.run(c, sbo_laws[k], proc, meas, sbo_counter, sbo_active, sbo_ledger,
+                                        &timeouts_here);
+        st.choices.push_back(make_choice(Action::sbo, mdp.decision_state(sbo_laws.back().law, sbo_laws.back().law), survivors(sbo_ledger, N), mdp.coll(),
                                          &sbo_ledger, mdp));
       }
       {
@@ -280,7 +271,7 @@ class DiagonalBuilder {
       return;
     }
     if (i == j) to_coll(Action::on);
-    if (i > j && setup_.chain.sbo_target(i, setup_.boot_steps) > 0) to_coll(Action::sbo);
+    if (setup_.offers_sbo(i, j)) to_coll(Action::sbo);
     to_coll(Action::off);
   }
 

@@ -1,6 +1,7 @@
 #include "abstraction/simulation_setup.h"
 
 #include <cmath>
+#include <stdexcept>
 
 namespace tradeoff {
 
@@ -33,6 +34,25 @@ LawPhase SimulationSetup::law_phase(int law) const {
   ph.fixed_steps = chain.law(law).delta_steps;
   ph.q_target = &chain.law(law).q;
   return ph;
+}
+
+bool SimulationSetup::offers_sbo(int i, int j) const { return i > j && chain.sbo_target(i, boot_steps) > 0; }
+
+std::vector<LawPhase> SimulationSetup::sbo_phases(int i) const {
+  const int m = chain.sbo_target(i, boot_steps);
+  if (m <= i) throw std::logic_error("sbo_phases: the boot outlasts the last law");
+  std::vector<LawPhase> phases;
+  int boot_left = boot_steps;
+  for (int k = i + 1; k <= m; ++k) {
+    LawPhase ph = law_phase(k);
+    ph.booting = true;
+    if (k < m)
+      boot_left -= ph.fixed_steps;
+    else
+      ph.on_after_steps = boot_left;
+    phases.push_back(ph);
+  }
+  return phases;
 }
 
 }  // namespace tradeoff

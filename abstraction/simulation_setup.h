@@ -29,6 +29,15 @@ struct SimulationSetup {
   // the trigger; localization off (callers set on_after_steps and booting).
   LawPhase law_phase(int law) const;
 
+  // Whether s_i^j offers sbo: off the diagonal, and only if the module finishes booting before
+  // the last law ends (NominalChain::sbo_target).
+  bool offers_sbo(int i, int j) const;
+
+  // The laws of the sbo at s_i^j as the kernel runs them: i+1 .. m, booting throughout, the last
+  // one with localization on after what is left of the boot. The abstraction and the validation
+  // both run these, so the boot's timing is written once.
+  std::vector<LawPhase> sbo_phases(int i) const;
+
   RobotDynamics dynamics;
   CollisionMap collision;
   SensorTiming sensors;

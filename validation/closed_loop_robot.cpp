@@ -65,7 +65,9 @@ struct Pending {
   int j, steps_since_measurement;
   Action action;
   std::uint32_t slot;
-  auto key() const { return std::tuple(j, steps_since_measurement, static_cast<int>(action), slot); }
+  // Robots with equal group keys run their action together in the kernel's lanes.
+  auto group_key() const { return std::tuple(j, steps_since_measurement, static_cast<int>(action)); }
+  auto key() const { return std::tuple_cat(group_key(), std::tuple(slot)); }
 };
 
 void check_action(const SimulationSetup& setup, int n, int i, int j, Action a) {
@@ -78,7 +80,7 @@ void check_action(const SimulationSetup& setup, int n, int i, int j, Action a) {
   if (a == Action::on && j != i)
     throw InputError("schedule", 0, "on",
                      "`on` at s_" + std::to_string(i) + "^" + std::to_string(j) + " (localization must boot first)");
-  if (a == Action::sbo && (setup.chain.sbo_target(i, setup.boot_steps) < 0 || i == j))
+  if (a == Action::sbo && !setup.offers_sbo(i, j))
     throw InputError("schedule", 0, "sbo", "`sbo` is not offered at s_" + std::to_string(i) + "^" + std::to_string(j));
   if (a != Action::on && a != Action::off && a != Action::sbo)
     throw InputError("schedule", 0, action_name(a), "not an action of a triangular MDP's decision state");
@@ -189,9 +191,7 @@ std::vector<RobotOutcome> simulate_robots(const Scenario& sc, const SimulationSe
     for (std::size_t g = 0; g < here.size();) {
       const Pending& first = here[g];
       group.clear();
-      for (; g < here.size() && here[g].j == first.j && here[g].steps_since_measurement == first.steps_since_measurement &&
-             here[g].action == first.action;
-           ++g)
+      for (; g < here.size() && here[g].group_key() == first.group_key(); ++g)
         group.push_back(here[g].slot);
       timeouts_before.clear();
       for (std::uint32_t r : group) timeouts_before.push_back(ledger.timeouts[r]);
@@ -212,18 +212,10 @@ std::vector<RobotOutcome> simulate_robots(const Scenario& sc, const SimulationSe
       } else if (first.action == Action::off) {
         setup.simulator.run(b, setup.law_phase(i + 1), proc, meas, step_counter, active, ledger, &timeouts_ignored, watch);
       } else {  // sbo: odometry while booting, then on until law m's trigger
-        const int m = setup.chain.sbo_target(i, setup.boot_steps);
-        int boot_left = setup.boot_steps;
-        for (int k = i + 1; k <= m && !active.empty(); ++k) {
-          LawPhase ph = setup.law_phase(k);
-          ph.booting = true;
-          if (k < m)
-            boot_left -= ph.fixed_steps;
-          else
-            ph.on_after_steps = boot_left;
-          setup.simulator.run(b, ph, proc, meas, step_counter, active, ledger, &timeouts_ignored, watch);
-        }
-        next_i = next_j = m;
+        const std::vector<LawPhase> laws = setup.sbo_phases(i);
+        for (std::size_t k = 0; k < laws.size() && !active.empty(); ++k)
+          setup.simulator.run(b, laws[k], proc, meas, step_counter, active, ledger, &timeouts_ignored, watch);
+        next_i = next_j = laws.back().law;
       }
       // A triggered law ends right after a measurement (clock 0); a time-triggered one, or a
       // timeout, leaves the clock the kernel shared.
