@@ -3,6 +3,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <mutex>
 #include <thread>
 
@@ -40,7 +41,10 @@ class DiagonalBuilder {
              std::atomic<std::uint64_t>& timeouts, Progress* progress) const {
     const int n = sc_.waypoint_count();
     const std::size_t N = n_particles_;
-    BeliefParticles b = chain_.empty() ? initial_belief(j) : chain_[static_cast<std::size_t>(j)];
+    const bool on_chain = sc_.belief == BeliefModel::on_chain;
+    // Column j needs B~_j and the chain's on-law from it (its own on-choice).
+    if (on_chain) wait_for_chain(std::min(j + 2, n + 1));
+    BeliefParticles b = on_chain ? chain_[static_cast<std::size_t>(j)] : initial_belief(j);
     std::uint64_t reached = N;
     ParticleLedger ledger;
     std::uint64_t steps = 0, timeouts_here = 0;
@@ -60,8 +64,15 @@ class DiagonalBuilder {
         continue;
       }
       if (i == j) {  // on: law i+1 with localization on until its trigger
-        BeliefParticles c = b;
-        steps += run_on_law(c, i, ledger, timeouts_here);
+        // On the on-chain this law is the one the chain ran from B~_i, streams and all.
+        const ChainLaw* ran = on_chain ? &chain_on_[static_cast<std::size_t>(i)] : nullptr;
+        if (ran) {
+          ledger = ran->ledger;
+          timeouts_here += ran->timeouts;
+        } else {
+          BeliefParticles c = b;
+          steps += run_on_law(c, i, ledger, timeouts_here);
+        }
         st.choices.push_back(make_choice(Action::on, mdp.decision_state(i + 1, i + 1),
                                          survivors(ledger, N), mdp.coll(), &ledger, mdp));
       }
@@ -124,33 +135,45 @@ class DiagonalBuilder {
   // particles (true state, estimate, covariance), resampled to N: what a robot carries into
   // s_{i+1}^{i+1} after localization has converged, instead of the nominal estimate with N(0, Q)
   // around it. The on-law uses the on-action's own streams, so diagonal i's `on` choice is
-  // exactly this simulation. Sequential in i.
+  // exactly this simulation and reuses its ledger. Sequential in i; the columns run beside it,
+  // each waiting only for the B~_j it starts from (wait_for_chain).
   void build_chain(std::atomic<std::uint64_t>& particle_steps, std::atomic<std::uint64_t>& timeouts) {
     const int n = sc_.waypoint_count();
     const std::size_t N = n_particles_;
-    chain_.clear();
-    chain_.push_back(initial_belief(0));
+    chain_.assign(static_cast<std::size_t>(n) + 1, BeliefParticles{});
+    chain_on_.assign(static_cast<std::size_t>(n), ChainLaw{});
+    chain_[0] = initial_belief(0);
+    publish_chain(1);
     std::uint64_t steps = 0, timeouts_here = 0;
-    ParticleLedger ledger;
     for (int i = 0; i < n; ++i) {
-      BeliefParticles c = chain_.back();
-      steps += run_on_law(c, i, ledger, timeouts_here);
+      BeliefParticles c = chain_[static_cast<std::size_t>(i)];
+      ChainLaw& ran = chain_on_[static_cast<std::size_t>(i)];
+      steps += run_on_law(c, i, ran.ledger, ran.timeouts);
+      timeouts_here += ran.timeouts;
       std::vector<std::uint32_t> alive;
       for (std::size_t p = 0; p < N; ++p)
-        if (!ledger.collided[p]) alive.push_back(static_cast<std::uint32_t>(p));
+        if (!ran.ledger.collided[p]) alive.push_back(static_cast<std::uint32_t>(p));
       if (alive.empty()) {  // nothing survives: fall back to the nominal belief
-        chain_.push_back(initial_belief(i + 1));
-        continue;
+        chain_[static_cast<std::size_t>(i) + 1] = initial_belief(i + 1);
+      } else {
+        resample(c, alive, N, stream(i + 1, i + 1, kChain, StreamPurpose::resample).uniform(0, 0));
+        const NominalLaw& law = setup_.chain.law(i + 1);
+        c.P = law.q;
+        c.nominal = law.belief_mean;
+        c.steps_since_measurement = 0;  // the trigger fires on a measurement
+        chain_[static_cast<std::size_t>(i) + 1] = std::move(c);
       }
-      resample(c, alive, N, stream(i + 1, i + 1, kChain, StreamPurpose::resample).uniform(0, 0));
-      const NominalLaw& law = setup_.chain.law(i + 1);
-      c.P = law.q;
-      c.nominal = law.belief_mean;
-      c.steps_since_measurement = 0;  // the trigger fires on a measurement
-      chain_.push_back(std::move(c));
+      publish_chain(i + 2);
     }
     particle_steps += steps;
     timeouts += timeouts_here;
+  }
+
+  // Releases every column waiting for the chain (it failed); they throw instead of waiting.
+  void abandon_chain() {
+    std::lock_guard<std::mutex> lock(chain_mutex_);
+    chain_failed_ = true;
+    chain_cv_.notify_all();
   }
 
  private:
@@ -279,7 +302,31 @@ class DiagonalBuilder {
   const SimulationSetup& setup_;
   std::uint64_t n_particles_;
   std::uint64_t seed_;
-  std::vector<BeliefParticles> chain_;  // B~_j from the on-chain; empty: the nominal beliefs
+  // The chain's on-law from B~_i: what diagonal i's `on` choice accrued.
+  struct ChainLaw {
+    ParticleLedger ledger;
+    std::uint64_t timeouts = 0;
+  };
+
+  void publish_chain(int ready) {
+    std::lock_guard<std::mutex> lock(chain_mutex_);
+    chain_ready_ = ready;
+    chain_cv_.notify_all();
+  }
+
+  // Blocks until B~_0 .. B~_{count-1} (and the on-laws between them) are built.
+  void wait_for_chain(int count) const {
+    std::unique_lock<std::mutex> lock(chain_mutex_);
+    chain_cv_.wait(lock, [&] { return chain_ready_ >= count || chain_failed_; });
+    if (chain_ready_ < count) throw std::runtime_error("abstraction: the on-chain was not built");
+  }
+
+  std::vector<BeliefParticles> chain_;  // B~_j from the on-chain (belief: on-chain only)
+  std::vector<ChainLaw> chain_on_;      // chain_on_[i]: the on-law from B~_i to B~_{i+1}
+  mutable std::mutex chain_mutex_;
+  mutable std::condition_variable chain_cv_;
+  int chain_ready_ = 0;  // B~_0 .. B~_{chain_ready_-1} are built
+  bool chain_failed_ = false;
 };
 
 }  // namespace
@@ -291,8 +338,10 @@ std::size_t estimate_build_memory_bytes(const Scenario& sc, std::uint64_t partic
   const std::size_t belief = BeliefParticles::bytes_for(sc.state_dim(), 1, per_particle_covariance(sc));
   const std::size_t per_particle = 3 * belief + 4 * 3 + 1 + 4;
   const std::size_t states = static_cast<std::size_t>(n + 1) * static_cast<std::size_t>(n + 2) / 2 + 3;
-  // The on-chain keeps B~_0 .. B~_n for the whole build.
-  const std::size_t chain = sc.belief == BeliefModel::on_chain ? static_cast<std::size_t>(n + 1) * belief : 0;
+  // The on-chain keeps B~_0 .. B~_n and the ledgers of the n on-laws between them for the whole build.
+  const std::size_t ledger = 4 * 4 + 1;
+  const std::size_t chain =
+      sc.belief == BeliefModel::on_chain ? static_cast<std::size_t>(n + 1) * belief + static_cast<std::size_t>(n) * ledger : 0;
   return (static_cast<std::size_t>(threads) * per_particle + chain) * particles + states * 400;
 }
 
@@ -330,24 +379,27 @@ TriangularMdp build_mdp(const Scenario& sc, const BuildOptions& options, BuildSt
   DiagonalBuilder builder(sc, setup, N, seed);
   std::atomic<int> next{0};
   std::atomic<std::uint64_t> particle_steps{0}, timeouts{0};
-  if (sc.belief == BeliefModel::on_chain) builder.build_chain(particle_steps, timeouts);
   const std::size_t decision_states = static_cast<std::size_t>(n + 1) * static_cast<std::size_t>(n + 2) / 2;
   Progress::set_enabled(options.show_progress);
   Progress progress("abstraction: states built", decision_states, "states");
   std::mutex error_mutex;
   std::exception_ptr error;
-  auto worker = [&]() {
+  const bool on_chain = sc.belief == BeliefModel::on_chain;
+  auto worker = [&](bool builds_chain) {
     try {
+      // The first worker builds the on-chain, then takes columns like the others.
+      if (builds_chain) builder.build_chain(particle_steps, timeouts);
       for (int j; (j = next.fetch_add(1)) <= n;) builder.build(j, mdp, particle_steps, timeouts, &progress);
     } catch (...) {
       std::lock_guard<std::mutex> lock(error_mutex);
       if (!error) error = std::current_exception();
       next = n + 1;
+      if (on_chain) builder.abandon_chain();
     }
   };
   std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker, false);
+  worker(on_chain);
   for (auto& t : pool) t.join();
   if (error) std::rethrow_exception(error);
   prov.timeouts = timeouts;

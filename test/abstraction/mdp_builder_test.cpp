@@ -218,10 +218,13 @@ TEST(MdpBuilder, OnChainChangesOnlyTheLaterDiagonalsAndIsThreadIndependent) {
     return build_mdp(sc, quiet(threads));
   };
   const TriangularMdp nominal = build("nominal", 1), chain = build("on-chain", 1);
-  std::ostringstream one, two;
+  // With more than one thread the columns run beside the chain and wait for their B~_j.
+  std::ostringstream one, two, three;
   write_mdp_json(chain, one);
   write_mdp_json(build("on-chain", 2), two);
+  write_mdp_json(build("on-chain", 3), three);
   EXPECT_EQ(one.str(), two.str());
+  EXPECT_EQ(one.str(), three.str());
   const int n = nominal.waypoints();
   bool later_differs = false;
   for (int i = 0; i <= n; ++i)
