@@ -4,6 +4,7 @@
 #include "validation/closed_loop_robot.h"
 
 #include <cmath>
+#include <iostream>
 #include <map>
 #include <gtest/gtest.h>
 #include <sstream>
@@ -135,6 +136,53 @@ TEST(ClosedLoopRobot, HalfPlaneCollisionMatchesTheClosedForm) {
   EXPECT_TRUE(r.p_coll.contains(p) || std::abs(r.p_coll.estimate - p) < 4 * se);
   EXPECT_NEAR(r.duration_s.estimate, dt, 1e-12);  // one step, collided or not
   EXPECT_EQ(r.duration_s.half_width(), 0.0);
+}
+
+// The abstraction resamples every belief back to N after each law; the closed loop never does.
+// A product of resampled survival fractions is an unbiased estimate at any N, so the mean of
+// sigma_off's predictions over many abstraction seeds at only 40 particles per belief must meet
+// the closed loop's frequencies (a resampler that favoured some survivors, or lost one, would
+// move it). Both sides are Monte Carlo; the tolerance is four combined standard errors.
+TEST(ClosedLoopRobot, SigmaOffPredictionIsUnbiasedAtFewParticles) {
+  const int seeds = 150;
+  const std::string waypoints = "[[1.6, 1.3], [2.2, 1.6], [2.6, 1.9], [3.1, 2.4], [3.6, 2.7], [4.0, 3.0]]";
+  auto scenario = [&](int seed) {
+    return load_scenario_text(scenario_yaml({{"abstraction", "{particles: 40, seed: " + std::to_string(seed) + "}"},
+                                             {"sigma_w", "0.15"},
+                                             {"waypoints", waypoints}}),
+                              "fixture.yaml");
+  };
+  double sum_targ = 0, sum_targ2 = 0, sum_coll = 0, sum_coll2 = 0;
+  Schedule off(6);  // the waypoints above
+  for (int seed = 1; seed <= seeds; ++seed) {
+    const TriangularMdp mdp = build_mdp(scenario(seed), quiet_build());
+    off = reference(mdp, false);
+    const ObjectiveValues v = evaluate_schedule(mdp, off);
+    sum_targ += v.p_targ;
+    sum_targ2 += v.p_targ * v.p_targ;
+    sum_coll += v.p_coll;
+    sum_coll2 += v.p_coll * v.p_coll;
+  }
+  const double mean_targ = sum_targ / seeds, mean_coll = sum_coll / seeds;
+  const double se_targ = std::sqrt((sum_targ2 / seeds - mean_targ * mean_targ) / (seeds - 1));
+  const double se_coll = std::sqrt((sum_coll2 / seeds - mean_coll * mean_coll) / (seeds - 1));
+
+  const Scenario sc = scenario(1);
+  const SimulationSetup setup(sc);
+  MonteCarloOptions mc;
+  mc.runs = 40000;
+  mc.threads = 2;
+  mc.seed = 5;
+  const ValidationResult r = run_monte_carlo(sc, setup, off, ObjectiveValues{}, mc);
+  const double pt = r.p_targ.estimate, pc = r.p_coll.estimate;
+  ASSERT_GT(pc, 0.1) << "the case needs collisions on several laws";
+  ASSERT_GT(pt, 0.1);
+  const double tol_targ = 4 * std::hypot(se_targ, std::sqrt(pt * (1 - pt) / mc.runs));
+  const double tol_coll = 4 * std::hypot(se_coll, std::sqrt(pc * (1 - pc) / mc.runs));
+  EXPECT_NEAR(mean_targ, pt, tol_targ);
+  EXPECT_NEAR(mean_coll, pc, tol_coll);
+  std::cout << "sigma_off over " << seeds << " abstractions at N = 40: P_targ " << mean_targ << " +- " << se_targ
+            << ", P_coll " << mean_coll << " +- " << se_coll << "; closed loop: " << pt << ", " << pc << "\n";
 }
 
 // One on-law of one robot is the abstraction's LawSimulator for one particle with its own
