@@ -65,10 +65,9 @@ class DiagonalBuilder {
       }
       if (i == j) {  // on: law i+1 with localization on until its trigger
         // On the on-chain this law is the one the chain ran from B~_i, streams and all.
-        const ChainLaw* ran = on_chain ? &chain_on_[static_cast<std::size_t>(i)] : nullptr;
-        if (ran) {
-          ledger = ran->ledger;
-          timeouts_here += ran->timeouts;
+        // Its particles and their timeouts were counted there.
+        if (on_chain) {
+          ledger = chain_on_[static_cast<std::size_t>(i)];
         } else {
           BeliefParticles c = b;
           steps += run_on_law(c, i, ledger, timeouts_here);
@@ -141,18 +140,17 @@ class DiagonalBuilder {
     const int n = sc_.waypoint_count();
     const std::size_t N = n_particles_;
     chain_.assign(static_cast<std::size_t>(n) + 1, BeliefParticles{});
-    chain_on_.assign(static_cast<std::size_t>(n), ChainLaw{});
+    chain_on_.assign(static_cast<std::size_t>(n), ParticleLedger{});
     chain_[0] = initial_belief(0);
     publish_chain(1);
     std::uint64_t steps = 0, timeouts_here = 0;
     for (int i = 0; i < n; ++i) {
       BeliefParticles c = chain_[static_cast<std::size_t>(i)];
-      ChainLaw& ran = chain_on_[static_cast<std::size_t>(i)];
-      steps += run_on_law(c, i, ran.ledger, ran.timeouts);
-      timeouts_here += ran.timeouts;
+      ParticleLedger& ran = chain_on_[static_cast<std::size_t>(i)];
+      steps += run_on_law(c, i, ran, timeouts_here);
       std::vector<std::uint32_t> alive;
       for (std::size_t p = 0; p < N; ++p)
-        if (!ran.ledger.collided[p]) alive.push_back(static_cast<std::uint32_t>(p));
+        if (!ran.collided[p]) alive.push_back(static_cast<std::uint32_t>(p));
       if (alive.empty()) {  // nothing survives: fall back to the nominal belief
         chain_[static_cast<std::size_t>(i) + 1] = initial_belief(i + 1);
       } else {
@@ -302,12 +300,6 @@ class DiagonalBuilder {
   const SimulationSetup& setup_;
   std::uint64_t n_particles_;
   std::uint64_t seed_;
-  // The chain's on-law from B~_i: what diagonal i's `on` choice accrued.
-  struct ChainLaw {
-    ParticleLedger ledger;
-    std::uint64_t timeouts = 0;
-  };
-
   void publish_chain(int ready) {
     std::lock_guard<std::mutex> lock(chain_mutex_);
     chain_ready_ = ready;
@@ -322,7 +314,8 @@ class DiagonalBuilder {
   }
 
   std::vector<BeliefParticles> chain_;  // B~_j from the on-chain (belief: on-chain only)
-  std::vector<ChainLaw> chain_on_;      // chain_on_[i]: the on-law from B~_i to B~_{i+1}
+  std::vector<ParticleLedger> chain_on_;  // chain_on_[i]: the on-law from B~_i to B~_{i+1},
+                                          // what diagonal i's `on` choice accrued
   mutable std::mutex chain_mutex_;
   mutable std::condition_variable chain_cv_;
   int chain_ready_ = 0;  // B~_0 .. B~_{chain_ready_-1} are built
