@@ -1,10 +1,12 @@
 #include "abstraction/mdp_builder.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
 #include <mutex>
+#include <stdexcept>
 #include <thread>
 
 #include "abstraction/belief_particles.h"
@@ -111,7 +113,8 @@ class DiagonalBuilder {
         for (std::size_t k = first; k < sbo_laws.size() && !sbo_active.empty(); ++k)
           steps += setup_.simulator.run(c, sbo_laws[k], proc, meas, sbo_counter, sbo_active, sbo_ledger,
                                         &timeouts_here);
-        st.choices.push_back(make_choice(Action::sbo, mdp.decision_state(sbo_laws.back().law, sbo_laws.back().law), survivors(sbo_ledger, N), mdp.coll(),
+        const int m = sbo_laws.back().law;
+        st.choices.push_back(make_choice(Action::sbo, mdp.decision_state(m, m), survivors(sbo_ledger, N), mdp.coll(),
                                          &sbo_ledger, mdp));
       }
       {
@@ -296,10 +299,6 @@ class DiagonalBuilder {
     to_coll(Action::off);
   }
 
-  const Scenario& sc_;
-  const SimulationSetup& setup_;
-  std::uint64_t n_particles_;
-  std::uint64_t seed_;
   void publish_chain(int ready) {
     std::lock_guard<std::mutex> lock(chain_mutex_);
     chain_ready_ = ready;
@@ -313,6 +312,10 @@ class DiagonalBuilder {
     if (chain_ready_ < count) throw std::runtime_error("abstraction: the on-chain was not built");
   }
 
+  const Scenario& sc_;
+  const SimulationSetup& setup_;
+  std::uint64_t n_particles_;
+  std::uint64_t seed_;
   std::vector<BeliefParticles> chain_;  // B~_j from the on-chain (belief: on-chain only)
   std::vector<ParticleLedger> chain_on_;  // chain_on_[i]: the on-law from B~_i to B~_{i+1},
                                           // what diagonal i's `on` choice accrued
