@@ -103,7 +103,10 @@ std::string run_report_markdown(const RunReportInput& in) {
     s += "Predicted: the schedule on the MDP. Simulated: independent runs of the continuous closed loop "
          "(its own Kalman filter, no resampling, no belief reset). 95% intervals: Wilson for "
          "probabilities, Student-t for means. \"inside\" says whether the prediction lies in the "
-         "interval.\n\n";
+         "interval. The interval measures only the runs' sampling error; the prediction has its own, "
+         "from the particles per belief (about as large when particles and runs are equal), and the "
+         "optimized schedules are chosen on it, so a correct abstraction lands outside now and then "
+         "(docs/validation.md).\n\n";
     s += validation_table(*in.validation);
     std::size_t outside = 0, timeouts = 0;
     for (const ValidationResult& r : *in.validation) {

@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
+#include <vector>
 
 #include "abstraction/mdp_json.h"
 #include "abstraction/nominal_chain.h"
@@ -51,6 +53,43 @@ TEST(NominalChain, SboTargetIsTheFirstLawWhoseDurationsExceedTheBootTime) {
   EXPECT_EQ(chain.sbo_target(4, 5), -1);  // nothing left
   EXPECT_EQ(chain.sbo_target(0, 7), 3);   // 3, 7 (not above 7), 9
   EXPECT_EQ(chain.sbo_target(2, 8), -1);  // 2, 8: never above 8
+}
+
+// The sbo's laws as the builder and the validation run them, on hand-set law durations
+// {3, 4, 2, 6} steps and a 5-step boot: booting throughout, the boot's remainder in the last law.
+TEST(SimulationSetup, SboPhasesSplitTheBootOverTheLawsItSpans) {
+  const Scenario sc = load_scenario_text(
+      scenario_yaml({{"waypoints", "[[1.6, 1.3], [2.2, 1.6], [2.6, 1.9], [4.0, 3.0]]"}}), "fixture.yaml");
+  SimulationSetup setup(sc);
+  ASSERT_EQ(setup.chain.laws.size(), 4u);
+  const int steps[] = {3, 4, 2, 6};
+  for (int k = 0; k < 4; ++k) setup.chain.laws[static_cast<std::size_t>(k)].delta_steps = steps[k];
+  setup.boot_steps = 5;
+  struct Expected {
+    int i;
+    std::vector<int> laws, fixed;
+    int on_after;
+  };
+  // Hand-computed: the laws from i+1 until their durations exceed 5 steps; the last one is on
+  // after 5 minus the steps booted before it.
+  for (const Expected& e : {Expected{0, {1, 2}, {3}, 2}, Expected{1, {2, 3}, {4}, 1}, Expected{2, {3, 4}, {2}, 3},
+                            Expected{3, {4}, {}, 5}}) {
+    const std::vector<LawPhase> ph = setup.sbo_phases(e.i);
+    ASSERT_EQ(ph.size(), e.laws.size()) << "i = " << e.i;
+    for (std::size_t k = 0; k < ph.size(); ++k) {
+      EXPECT_EQ(ph[k].law, e.laws[k]);
+      EXPECT_TRUE(ph[k].booting);
+      if (k + 1 < ph.size()) {
+        EXPECT_EQ(ph[k].fixed_steps, e.fixed[k]);
+        EXPECT_EQ(ph[k].on_after_steps, -1);  // localization is not on during this law
+      }
+    }
+    EXPECT_EQ(ph.back().on_after_steps, e.on_after) << "i = " << e.i;
+  }
+  EXPECT_THROW(setup.sbo_phases(4), std::logic_error);  // no law left to finish booting in
+  EXPECT_TRUE(setup.offers_sbo(1, 0));
+  EXPECT_FALSE(setup.offers_sbo(1, 1));  // the diagonal offers `on` instead
+  EXPECT_FALSE(setup.offers_sbo(4, 0));  // the end
 }
 
 class BuiltFixture : public ::testing::Test {
