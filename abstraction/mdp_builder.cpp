@@ -184,9 +184,7 @@ class DiagonalBuilder {
     std::vector<std::uint32_t> active = all_slots(n_particles_);
     ledger.reset(n_particles_);
     std::uint64_t step_counter = 0;
-    LawPhase ph = setup_.law_phase(i + 1);
-    ph.on_after_steps = 0;
-    return setup_.simulator.run(c, ph, stream(i, i, kOn, StreamPurpose::process),
+    return setup_.simulator.run(c, setup_.on_phase(i), stream(i, i, kOn, StreamPurpose::process),
                                 stream(i, i, kOn, StreamPurpose::measurement), step_counter, active, ledger,
                                 &timeouts);
   }

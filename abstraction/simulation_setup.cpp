@@ -36,6 +36,12 @@ LawPhase SimulationSetup::law_phase(int law) const {
   return ph;
 }
 
+LawPhase SimulationSetup::on_phase(int i) const {
+  LawPhase ph = law_phase(i + 1);
+  ph.on_after_steps = 0;
+  return ph;
+}
+
 bool SimulationSetup::offers_sbo(int i, int j) const { return i > j && chain.sbo_target(i, boot_steps) > 0; }
 
 std::vector<LawPhase> SimulationSetup::sbo_phases(int i) const {

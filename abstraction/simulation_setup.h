@@ -29,6 +29,9 @@ struct SimulationSetup {
   // the trigger; localization off (callers set on_after_steps and booting).
   LawPhase law_phase(int law) const;
 
+  // The on-law at s_i^i: law i+1 with localization on from its first step until the trigger.
+  LawPhase on_phase(int i) const;
+
   // Whether s_i^j offers sbo: off the diagonal, and only if the module finishes booting before
   // the last law ends (NominalChain::sbo_target).
   bool offers_sbo(int i, int j) const;

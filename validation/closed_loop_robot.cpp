@@ -205,9 +205,7 @@ std::vector<RobotOutcome> simulate_robots(const Scenario& sc, const SimulationSe
       active = group;
       int next_i = i + 1, next_j = first.j;
       if (first.action == Action::on) {
-        LawPhase ph = setup.law_phase(i + 1);
-        ph.on_after_steps = 0;
-        setup.simulator.run(b, ph, proc, meas, step_counter, active, ledger, &timeouts_ignored, watch);
+        setup.simulator.run(b, setup.on_phase(i), proc, meas, step_counter, active, ledger, &timeouts_ignored, watch);
         next_j = i + 1;
       } else if (first.action == Action::off) {
         setup.simulator.run(b, setup.law_phase(i + 1), proc, meas, step_counter, active, ledger, &timeouts_ignored, watch);
