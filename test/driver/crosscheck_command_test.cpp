@@ -3,6 +3,7 @@
 // through TRADEOFF_PRISM / TRADEOFF_PRISM_GAMES — agreement on the exported tiny scenario.
 #include <cstdlib>
 #include <filesystem>
+#include <regex>
 
 #include <unistd.h>
 
@@ -13,6 +14,7 @@
 #include "driver/prism_installation.h"
 #include "driver/process_runner.h"
 #include "test/driver/prism_fixture.h"
+#include "test/external_programs.h"
 
 namespace tradeoff {
 namespace {
@@ -70,8 +72,9 @@ TEST_F(CrosscheckCommand, RealProgramsAgreeOnTheTinyScenario) {
       o.scratch_dir = (out_ / "probe").string();
       locate_prism(p, o);
     } catch (const ExternalError& e) {
-      GTEST_SKIP() << program_name(p) << " is not installed here, so the end-to-end crosscheck "
-                   << "is skipped (set " << program_environment(p) << "): " << e.what();
+      TRADEOFF_SKIP_WITHOUT_PRISM(program_name(p)
+                                  << " is not installed here, so the end-to-end crosscheck "
+                                  << "is skipped (set " << program_environment(p) << "): " << e.what());
     }
   }
   EXPECT_EQ(run({out_.string()}), 0) << output_;
@@ -79,6 +82,45 @@ TEST_F(CrosscheckCommand, RealProgramsAgreeOnTheTinyScenario) {
   EXPECT_THAT(output_, HasSubstr("the solvers agree within the stated tolerances"));
   EXPECT_TRUE(fs::exists(out_ / "prism" / "crosscheck.txt"));
   EXPECT_TRUE(fs::exists(out_ / "prism" / "games-pareto-P_targ-P_coll-E_energy" / "prism.log"));
+}
+
+// A paper scenario, not only tiny: unicycle-narrow (27 waypoints, collisions on several laws, about
+// ten Pareto vertices) abstracted at 1000 particles per belief instead of 10^4, so that PRISM-games'
+// Pareto set takes about a minute. Every vertex, both queries and three vertices' PRISM strategies
+// must agree within the tolerances of docs/prism-driver.md.
+TEST_F(CrosscheckCommand, RealProgramsAgreeOnAPaperScenarioAtReducedParticles) {
+  for (PrismProgram p : {PrismProgram::prism, PrismProgram::prism_games}) {
+    try {
+      PrismLocateOptions o;
+      o.scratch_dir = (out_ / "probe").string();
+      locate_prism(p, o);
+    } catch (const ExternalError& e) {
+      TRADEOFF_SKIP_WITHOUT_PRISM(program_name(p)
+                                  << " is not installed here, so the crosscheck of a paper "
+                                  << "scenario is skipped (set " << program_environment(p)
+                                  << "): " << e.what());
+    }
+  }
+  const fs::path paper = out_ / "unicycle-narrow";
+  ProcessSpec abstract;
+  abstract.argv = {TRADEOFF_BINARY, "abstract",
+                   std::string(TRADEOFF_SOURCE_DIR) + "/scenarios/unicycle-narrow.yaml", "-o",
+                   paper.string(), "--particles", "1000", "-q"};
+  abstract.log_path = (out_ / "abstract.log").string();
+  abstract.timeout_s = 600;
+  ProcessResult a = run_process(abstract);
+  ASSERT_TRUE(a.status == ProcessStatus::exited && a.exit_code == 0) << test::slurp(abstract.log_path);
+
+  EXPECT_EQ(run({paper.string(), "--vertex-strategies", "3"}), 0) << output_;
+  EXPECT_THAT(output_, HasSubstr("front: agrees"));
+  EXPECT_THAT(output_, HasSubstr("the solvers agree within the stated tolerances"));
+  // Enough of a front to be a test: at least five vertices, found by both programs.
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(output_, m, std::regex(R"(Pareto vertices: (\d+) embedded \(exact\), (\d+) PRISM-games)")))
+      << output_;
+  EXPECT_GE(std::stoi(m[1]), 5) << output_;
+  EXPECT_EQ(m[1], m[2]) << output_;
+  EXPECT_THAT(output_, HasSubstr("vertex   3: PRISM value"));
 }
 
 }  // namespace

@@ -21,6 +21,7 @@
 #include "driver/prism_solver.h"
 #include "solver/pareto_front.h"
 #include "solver/query.h"
+#include "test/external_programs.h"
 
 namespace tradeoff {
 namespace {
@@ -65,9 +66,11 @@ std::optional<PrismInstallation> find(PrismProgram program, std::string& why) {
   do {                                                                                    \
     std::string why;                                                                      \
     if (!find(program, why)) {                                                            \
-      GTEST_SKIP() << program_name(program) << " is not installed here, so this test of " \
-                   << "the real program is skipped (set " << program_environment(program) \
-                   << " to its launcher to run it): " << why;                             \
+      TRADEOFF_SKIP_WITHOUT_PRISM(program_name(program)                                  \
+                                  << " is not installed here, so this test of the real "  \
+                                  << "program is skipped (set "                            \
+                                  << program_environment(program)                          \
+                                  << " to its launcher to run it): " << why);              \
     }                                                                                     \
   } while (0)
 

@@ -22,6 +22,7 @@
 #include "golden_files.h"
 #include "reference_values.h"
 #include "sample_mdp.h"
+#include "test/external_programs.h"
 
 namespace tradeoff::exporters {
 namespace {
@@ -96,6 +97,8 @@ struct Case {
   const TriangularMdp& (*mdp)();
   bool duration;
 };
+// The case's name in test names and messages (the default prints the struct's bytes, pointers included).
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 const TriangularMdp& small() {
   static const TriangularMdp m = test::small_mdp();
   return m;
@@ -115,7 +118,7 @@ class RealPrism : public ::testing::TestWithParam<Case> {
 
 TEST_P(RealPrism, EveryPropertyRunsAndSingleObjectivesMatchTheBackwardPass) {
   const std::string prism = find_prism(false);
-  if (prism.empty()) GTEST_SKIP() << "PRISM not found: set TRADEOFF_PRISM to its bin/prism (or put it in PATH)";
+  if (prism.empty()) TRADEOFF_SKIP_WITHOUT_PRISM("PRISM not found: set TRADEOFF_PRISM to its bin/prism (or put it in PATH)");
   const std::string dir = export_to("mdp");
   const std::string log = run_prism(prism, dir, {"model.prism", "model.props"});
   EXPECT_THAT(error_lines(log), ::testing::IsEmpty()) << log;
@@ -141,7 +144,7 @@ TEST_P(RealPrism, EveryPropertyRunsAndSingleObjectivesMatchTheBackwardPass) {
 
 TEST_P(RealPrism, ImportsTheExplicitFiles) {
   const std::string prism = find_prism(false);
-  if (prism.empty()) GTEST_SKIP() << "PRISM not found: set TRADEOFF_PRISM to its bin/prism (or put it in PATH)";
+  if (prism.empty()) TRADEOFF_SKIP_WITHOUT_PRISM("PRISM not found: set TRADEOFF_PRISM to its bin/prism (or put it in PATH)");
   const std::string dir = export_to("explicit");
   std::ofstream(dir + "/import.props")
       << "Pmax=? [ F \"targ\" ]\nmulti(R{\"energy\"}min=? [ C ])\nmulti(R{\"duration\"}min=? [ C ])\n";
@@ -161,7 +164,7 @@ TEST_P(RealPrism, ImportsTheExplicitFiles) {
 
 TEST_P(RealPrism, OurReaderReadsPrismsExportOfOurModel) {
   const std::string prism = find_prism(false);
-  if (prism.empty()) GTEST_SKIP() << "PRISM not found: set TRADEOFF_PRISM to its bin/prism (or put it in PATH)";
+  if (prism.empty()) TRADEOFF_SKIP_WITHOUT_PRISM("PRISM not found: set TRADEOFF_PRISM to its bin/prism (or put it in PATH)");
   const std::string dir = export_to("reexport");
   const std::string log =
       run_prism(prism, dir, {"model.prism", "-exportmodel", "prism.tra,sta,lab,trew:precision=17"});
@@ -184,7 +187,7 @@ TEST_P(RealPrism, OurReaderReadsPrismsExportOfOurModel) {
 TEST_P(RealPrism, PrismGamesComputesTheParetoSetsAndTheSingleObjective) {
   const std::string games = find_prism(true);
   if (games.empty())
-    GTEST_SKIP() << "PRISM-games not found: set TRADEOFF_PRISM_GAMES to its bin/prism (or put it in PATH)";
+    TRADEOFF_SKIP_WITHOUT_PRISM("PRISM-games not found: set TRADEOFF_PRISM_GAMES to its bin/prism (or put it in PATH)");
   const std::string dir = export_to("games");
   const int n = GetParam().duration ? 6 : 5;
   for (int prop = 1; prop <= n; ++prop) {
