@@ -2,14 +2,16 @@
 # Opens a PRISM model and its properties in the real PRISM GUI (xprism) on a private Xvfb display,
 # as a user cross-checking an export would, and tells whether the GUI parsed both.
 #
-# Usage: scripts/prism-gui-check.sh [--xprism PATH] [--type MDP|SMG] [--screenshot FILE.png]
-#                                   MODEL.prism PROPS
+# Usage: scripts/prism-gui-check.sh [--xprism PATH] [--type MDP|SMG] [--states N]
+#                                   [--screenshot FILE.png] MODEL.prism PROPS
 #
 # Verdict, read off the GUI's own window (robust to fonts and themes, not pixel-exact):
 #   model      the Model tab's tree shows the green "parsed" tick (not the red cross) and,
 #              by OCR, "Type: <type>" (MDP by default; SMG for a PRISM-games model);
 #   properties the Properties tab's header names the properties file, and no property row is
 #              highlighted as invalid (PRISM paints those red);
+#   built      with --states N: *Model > Build model* finishes and *Built Model* says, by OCR,
+#              "States: N" (PRISM counts the reachable states);
 #   no dialog  no other top-level window (an error dialog) is visible.
 # Exit codes: 0 both parsed, 1 the GUI refused the model or a property, 77 the check cannot run
 # here (no xprism, no Xvfb/xdotool/ImageMagick/tesseract, or no display server could start).
@@ -21,18 +23,20 @@ set -uo pipefail
 xprism="${TRADEOFF_XPRISM:-}"
 type=MDP
 screenshot=""
+states=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --xprism) xprism="$2"; shift 2 ;;
     --type) type="$2"; shift 2 ;;
     --screenshot) screenshot="$2"; shift 2 ;;
+    --states) states="$2"; shift 2 ;;
     -h|--help) sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     -*) echo "prism-gui-check: unknown option $1" >&2; exit 2 ;;
     *) break ;;
   esac
 done
 if [ $# -ne 2 ]; then
-  echo "usage: prism-gui-check.sh [--xprism PATH] [--type MDP|SMG] [--screenshot FILE.png] MODEL.prism PROPS" >&2
+  echo "usage: prism-gui-check.sh [--xprism PATH] [--type MDP|SMG] [--states N] [--screenshot FILE.png] MODEL.prism PROPS" >&2
   exit 2
 fi
 model="$(realpath -- "$1")" || exit 2
@@ -118,6 +122,11 @@ ocr() {
   "$convert" "$work/screen.png" -crop "$1" +repage -resize 400% -colorspace Gray "$work/ocr.png" &&
     tesseract "$work/ocr.png" - 2> /dev/null | tr -s ' \n' ' '
 }
+# One line of digits, enlarged and binarised first (at 4x without it, OCR reads 8 as 3).
+ocr_number() {
+  "$convert" "$work/screen.png" -crop "$1" +repage -resize 600% -colorspace Gray -threshold 60% \
+    "$work/ocr.png" && tesseract "$work/ocr.png" - --psm 7 2> /dev/null | tr -cd '0-9'
+}
 
 # The main window: visible, at its final size (during start-up it is mapped smaller).
 locate() {
@@ -171,6 +180,26 @@ fold() { tr -d ' ' | tr 'A-Zq1|' 'a-zgll'; }
 invalid="$(count "500x220+$((X + 10))+$((Y + 102))" pink)"
 [ "$invalid" -lt 50 ] || fail "the GUI marks properties of $props as invalid (red rows in the list)"
 echo "prism-gui-check: properties: loaded from $(basename -- "$props"), none marked invalid"
+
+# Model > Build model (the menu's fifth entry), then the state count in the Built Model box.
+if [ -n "$states" ]; then
+  click_tab $model_tab
+  xdotool mousemove $((X + 86)) $((Y + 10)) click 1
+  sleep 1
+  xdotool mousemove $((X + 124)) $((Y + 165)) click 1
+  built=""
+  for _ in $(seq 120); do
+    sleep 1
+    shoot
+    status="$(ocr "1016x20+$((X + 0))+$((Y + 704))")"
+    if [[ "${status// /}" == *"Buildingmodel...done"* ]]; then built=yes; break; fi
+    [[ "${status,,}" == *error* ]] && fail "the GUI could not build the model: $status"
+  done
+  [ -n "$built" ] || fail "the GUI did not finish building the model within 120 s (status: $status)"
+  got="$(ocr_number "140x24+$((X + 50))+$((Y + 608))")"  # "States: N"
+  [ "$got" = "$states" ] || fail "the built model has ${got:-?} states by the GUI, expected $states"
+  echo "prism-gui-check: built: $got states"
+fi
 
 # No error dialog (or any other window) beside the main one.
 others="$(xdotool search --onlyvisible --name '.' 2> /dev/null | while read -r w; do
