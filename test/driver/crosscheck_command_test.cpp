@@ -65,18 +65,23 @@ TEST_F(CrosscheckCommand, BadOptionsAreInputErrors) {
   EXPECT_THAT(output_, HasSubstr("no mdp.json"));
 }
 
-TEST_F(CrosscheckCommand, RealProgramsAgreeOnTheTinyScenario) {
+// Why PRISM or PRISM-games cannot run here ("" when both are found), for a skip message.
+std::string missing_program(const fs::path& scratch) {
   for (PrismProgram p : {PrismProgram::prism, PrismProgram::prism_games}) {
     try {
       PrismLocateOptions o;
-      o.scratch_dir = (out_ / "probe").string();
+      o.scratch_dir = scratch.string();
       locate_prism(p, o);
     } catch (const ExternalError& e) {
-      TRADEOFF_SKIP_WITHOUT_PRISM(program_name(p)
-                                  << " is not installed here, so the end-to-end crosscheck "
-                                  << "is skipped (set " << program_environment(p) << "): " << e.what());
+      return program_name(p) + " is not installed here (set " + program_environment(p) + "): " + e.what();
     }
   }
+  return "";
+}
+
+TEST_F(CrosscheckCommand, RealProgramsAgreeOnTheTinyScenario) {
+  if (const std::string why = missing_program(out_ / "probe"); !why.empty())
+    TRADEOFF_SKIP_WITHOUT_PRISM("the end-to-end crosscheck is skipped: " << why);
   EXPECT_EQ(run({out_.string()}), 0) << output_;
   EXPECT_THAT(output_, HasSubstr("front: agrees"));
   EXPECT_THAT(output_, HasSubstr("the solvers agree within the stated tolerances"));
@@ -89,18 +94,8 @@ TEST_F(CrosscheckCommand, RealProgramsAgreeOnTheTinyScenario) {
 // Pareto set takes about a minute. Every vertex, both queries and three vertices' PRISM strategies
 // must agree within the tolerances of docs/prism-driver.md.
 TEST_F(CrosscheckCommand, RealProgramsAgreeOnAPaperScenarioAtReducedParticles) {
-  for (PrismProgram p : {PrismProgram::prism, PrismProgram::prism_games}) {
-    try {
-      PrismLocateOptions o;
-      o.scratch_dir = (out_ / "probe").string();
-      locate_prism(p, o);
-    } catch (const ExternalError& e) {
-      TRADEOFF_SKIP_WITHOUT_PRISM(program_name(p)
-                                  << " is not installed here, so the crosscheck of a paper "
-                                  << "scenario is skipped (set " << program_environment(p)
-                                  << "): " << e.what());
-    }
-  }
+  if (const std::string why = missing_program(out_ / "probe"); !why.empty())
+    TRADEOFF_SKIP_WITHOUT_PRISM("the crosscheck of a paper scenario is skipped: " << why);
   const fs::path paper = out_ / "unicycle-narrow";
   ProcessSpec abstract;
   abstract.argv = {TRADEOFF_BINARY, "abstract",
