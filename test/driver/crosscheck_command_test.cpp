@@ -73,7 +73,7 @@ std::string missing_program(const fs::path& scratch) {
       o.scratch_dir = scratch.string();
       locate_prism(p, o);
     } catch (const ExternalError& e) {
-      return program_name(p) + " is not installed here (set " + program_environment(p) + "): " + e.what();
+      return std::string(program_name(p)) + " is not installed here (set " + program_environment(p) + "): " + e.what();
     }
   }
   return "";
