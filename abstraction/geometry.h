@@ -7,7 +7,9 @@
 
 namespace tradeoff {
 
-// Even-odd crossing test; points on the boundary may go either way (measure zero).
+// Even-odd crossing test with half-open edges: an edge (a, b) counts when (a.y > y) != (b.y > y)
+// and x < its crossing's x. On an axis-aligned rectangle the left and bottom edges are inside,
+// the right and top edges outside (docs/semantics.md, "Workspace tests").
 bool point_in_polygon(const Polygon& poly, double x, double y);
 
 // Euclidean distance from (x, y) to the polygon's boundary.
