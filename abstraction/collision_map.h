@@ -5,6 +5,7 @@
 // obstacle, or leaves the workspace bounds. Immutable after construction; thread-safe to read.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -16,15 +17,22 @@ class CollisionMap {
  public:
   CollisionMap(const Workspace& workspace, double robot_radius_m, double cell_m = 0.02);
 
+  // Exactly clearance(x, y) < 0. The raster covers [x_min, x_min + nx cell] x [y_min, ...]; a
+  // point on its upper edge (x = x_max when the width is a whole number of cells) belongs to the
+  // last cell, which then touches the bound and is mixed, so the exact test decides it.
   bool collides(double x, double y) const {
     const double fx = (x - x0_) * inv_cell_, fy = (y - y0_) * inv_cell_;
-    if (!(fx >= 0.0 && fy >= 0.0 && fx < nx_ && fy < ny_)) return true;  // also catches NaN
-    const std::uint8_t c = cells_[static_cast<std::size_t>(fy) * nx_ + static_cast<std::size_t>(fx)];
+    if (!(fx >= 0.0 && fy >= 0.0 && fx <= nx_ && fy <= ny_)) return true;  // also catches NaN
+    const std::size_t ix = std::min(static_cast<std::size_t>(fx), static_cast<std::size_t>(nx_ - 1));
+    const std::size_t iy = std::min(static_cast<std::size_t>(fy), static_cast<std::size_t>(ny_ - 1));
+    const std::uint8_t c = cells_[iy * static_cast<std::size_t>(nx_) + ix];
     if (c != kMixed) return c == kBlocked;
     return clearance(x, y) < 0.0;
   }
 
-  // Signed clearance of the robot disc: negative means collision (1-Lipschitz in the position).
+  // Signed clearance of the robot disc: min(x - x_min, x_max - x, y - y_min, y_max - y, signed
+  // distance to each obstacle) - radius, the signed distance negative inside (point_in_polygon);
+  // negative means collision, 0 (touching) does not (1-Lipschitz in the position).
   double clearance(double x, double y) const;
 
   double robot_radius_m() const { return radius_; }

@@ -345,8 +345,11 @@ std::uint64_t LawSimulator::run_tile(BeliefParticles& b, const LawPhase& phase,
       break;
     }
     const bool loc_on = triggered && t >= phase.on_after_steps;
-    // The localization's first measurement comes one full period after it switches on.
-    if (triggered && t == phase.on_after_steps && t > 0) b.steps_since_measurement = 0;
+    // The localization's first measurement comes one full period after the boot completes, also
+    // when the boot completes exactly at the law's start (on_after_steps = 0 with booting: the
+    // earlier laws of the sbo lasted exactly T_boot). An on-law (on from its start, not booting)
+    // keeps the clock it was handed: the localization was already on.
+    if (triggered && t == phase.on_after_steps && (t > 0 || phase.booting)) b.steps_since_measurement = 0;
 
     // The covariance's prediction, linearized at each particle's estimate before it moves, or
     // (shared) once along the nominal.

@@ -25,7 +25,9 @@ struct LawPhase {
   // Localization is on from this step of the law on (0: from the start; k > 0: booting ends
   // after k steps); -1: not on during this law. When >= 0 the law ends by its trigger.
   int on_after_steps = -1;
-  bool booting = false;        // the steps before on_after_steps (or all steps) are booting
+  // The steps before on_after_steps (or all steps) are booting. With on_after_steps = 0 the
+  // boot completed exactly at the law's start: no step is booting, but the sensor clock restarts.
+  bool booting = false;
   const Cov* q_target = nullptr;  // Q_i, for the trigger's covariance condition
 };
 

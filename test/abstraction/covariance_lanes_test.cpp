@@ -200,6 +200,29 @@ TEST(CovarianceLanes, TriggerNeedsBothConditionsAndARunningLane) {
   EXPECT_EQ(std::vector<unsigned char>(stop), (std::vector<unsigned char>{1, 0, 0, 0}));
 }
 
+// Both conditions are strict (docs/semantics.md): a squared distance equal to eps_mean^2 or a
+// deviation equal to eps_var does not fire. Every number here is exact in binary: the waypoint
+// (1, 1), eps_mean = 0.5 (eps2 = 0.25), eps_var = 0.25, Q = 0.
+TEST(CovarianceLanes, TriggerIsStrictInBothConditions) {
+  const Cov q = Cov::Zero(4, 4);
+  RandomLanes L(4, 4);
+  for (std::size_t l = 0; l < 4; ++l) L.set(l, q);
+  L.xh[0] = {1.5, 1.25, 1.25, 1.0};  // lane 0 at exactly eps_mean from the waypoint
+  L.xh[1] = {1.0, 1.0, 1.0, 1.5};    // lane 3 too, along x2
+  Cov at_eps = q;
+  at_eps(1, 2) = at_eps(2, 1) = 0.25;  // lane 1: one entry exactly eps_var from Q
+  L.set(1, at_eps);
+  Cov below = q;
+  below(1, 2) = below(2, 1) = 0.125;  // lane 2: inside both
+  L.set(2, below);
+  std::vector<unsigned char> stop(4, 7);
+  auto p = L.ptrs();
+  const std::size_t k =
+      trigger_lanes(4, L.xh[0].data(), L.xh[1].data(), p.data(), L.run.data(), q, 0.25, 1.0, 1.0, 0.25, stop.data());
+  EXPECT_EQ(k, 1u);
+  EXPECT_EQ(std::vector<unsigned char>(stop), (std::vector<unsigned char>{0, 0, 1, 0}));
+}
+
 // A lane's arithmetic is its own: n particles in one call give, bit for bit, what each particle
 // gives alone (lane compaction, padding, vector width and, above 512 particles, the tiles do not
 // matter), and the belief's shared state (sensor clock, step counter) ends where the longest

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <utility>
+
 #include "abstraction/collision_map.h"
 
 namespace tradeoff {
@@ -16,6 +18,27 @@ TEST(Geometry, PointInPolygonAndSignedDistance) {
   EXPECT_DOUBLE_EQ(signed_distance(kSquare, 3, 1), 1.0);
   EXPECT_DOUBLE_EQ(signed_distance(kSquare, 5, 6), 5.0);  // to the corner (2, 2)
   EXPECT_DOUBLE_EQ(doubled_area(kSquare), 8.0);
+}
+
+// The even-odd rule with half-open edges (docs/semantics.md, "Workspace tests"): for the square
+// [0, 2] x [0, 2] the inside is exactly [0, 2) x [0, 2) — left and bottom edges in, right and top
+// edges out, and of the corners only (0, 0). Counted by hand: a point on the left edge crosses
+// only the right edge (x < 2); on the right edge it crosses neither (2 < 2 is false); on the top
+// edge neither vertical edge spans y = 2 half-openly ((y_a > 2) != (y_b > 2) fails for both).
+TEST(Geometry, PointInPolygonOnAnEdgeFollowsTheHalfOpenRule) {
+  EXPECT_TRUE(point_in_polygon(kSquare, 0, 1));   // left edge
+  EXPECT_FALSE(point_in_polygon(kSquare, 2, 1));  // right edge
+  EXPECT_TRUE(point_in_polygon(kSquare, 1, 0));   // bottom edge
+  EXPECT_FALSE(point_in_polygon(kSquare, 1, 2));  // top edge
+  EXPECT_TRUE(point_in_polygon(kSquare, 0, 0));
+  EXPECT_FALSE(point_in_polygon(kSquare, 2, 0));
+  EXPECT_FALSE(point_in_polygon(kSquare, 2, 2));
+  EXPECT_FALSE(point_in_polygon(kSquare, 0, 2));
+  // The vertex order does not matter.
+  const Polygon clockwise = {{0, 0}, {0, 2}, {2, 2}, {2, 0}};
+  for (const auto& [x, y] : {std::pair{0.0, 1.0}, std::pair{2.0, 1.0}, std::pair{1.0, 0.0}, std::pair{1.0, 2.0},
+                             std::pair{0.0, 0.0}, std::pair{2.0, 2.0}})
+    EXPECT_EQ(point_in_polygon(clockwise, x, y), point_in_polygon(kSquare, x, y)) << x << "," << y;
 }
 
 TEST(Geometry, DetectsSelfIntersection) {
@@ -41,6 +64,36 @@ TEST(CollisionMap, AgreesWithTheExactTestEverywhere) {
         ASSERT_EQ(map.collides(x, y), exact) << x << "," << y << " r=" << radius;
       }
   }
+}
+
+// Collision iff clearance < 0 (docs/semantics.md): touching is free. A point robot exactly on
+// a bound does not collide, at any of the four (also where the raster's width is a whole number
+// of cells, 10 m / 0.02 m, so that x = x_max is the raster's upper edge); a hair outside does.
+// A disc of radius 0.5 exactly tangent to an obstacle's edge (distance 0.5, exact in binary)
+// does not collide; a hair closer does.
+TEST(CollisionMap, TouchingIsNotACollision) {
+  Workspace ws;
+  ws.x_min_m = 0;
+  ws.x_max_m = 10;
+  ws.y_min_m = 0;
+  ws.y_max_m = 10;
+  ws.obstacles = {{{2, 2}, {4, 2}, {4, 4}, {2, 4}}};
+  const CollisionMap point(ws, 0.0);
+  for (const auto& [x, y] : {std::pair{10.0, 5.0}, std::pair{5.0, 10.0}, std::pair{10.0, 10.0}, std::pair{0.0, 5.0},
+                             std::pair{5.0, 0.0}, std::pair{0.0, 0.0}})
+    EXPECT_FALSE(point.collides(x, y)) << x << "," << y;
+  for (const auto& [x, y] : {std::pair{10.000001, 5.0}, std::pair{5.0, 10.000001}, std::pair{-0.000001, 5.0},
+                             std::pair{5.0, -0.000001}})
+    EXPECT_TRUE(point.collides(x, y)) << x << "," << y;
+  EXPECT_TRUE(point.collides(3.0, 3.0));
+
+  const CollisionMap disc(ws, 0.5);
+  EXPECT_FALSE(disc.collides(1.5, 3.0));       // 0.5 from the left edge x = 2
+  EXPECT_TRUE(disc.collides(1.500001, 3.0));
+  EXPECT_FALSE(disc.collides(3.0, 4.5));       // 0.5 from the top edge y = 4
+  EXPECT_TRUE(disc.collides(3.0, 4.499999));
+  EXPECT_FALSE(disc.collides(0.5, 5.0));       // 0.5 from the bound x = 0
+  EXPECT_TRUE(disc.collides(0.499999, 5.0));
 }
 
 }  // namespace

@@ -365,6 +365,36 @@ TEST(MdpBuilder, HalfPlaneCollisionMatchesTheClosedForm) {
   EXPECT_NEAR(off->duration_s, dt, 1e-12);  // one step, collided or not
 }
 
+// The colliding step is counted (docs/semantics.md): a robot starting at 1 m/s toward a wall
+// 0.02 m ahead is inside it after its first Euler step (x1 = 1 + 1 m/s x dt = 1.03125 m, no
+// noise), so every particle of either action at s_0^0 collides there, and each action costs
+// exactly one step: dt = 0.03125 s, base 42 W x dt = 1.3125 J off, plus P_on 8 W x dt = 0.25 J on.
+TEST(MdpBuilder, ACollidingStepIsCountedInDurationAndEnergy) {
+  Scenario sc = load_scenario_text(
+      scenario_yaml({{"obstacles", "[{polygon: [[1.02, 0.5], [1.5, 0.5], [1.5, 1.5], [1.02, 1.5]]}]"},
+                     {"initial_state", "[1.0, 1.0, 1.0, 0.0]"},
+                     {"waypoints", "[[2.0, 1.0], [3.0, 2.4], [4.0, 3.0]]"},
+                     {"abstraction", "{particles: 16, seed: 1}"}}),
+      "wall-ahead.yaml");
+  sc.sigma_w = 0.0;
+  sc.odometry.sigma = 0.0;
+  sc.localization.sigma = 0.0;
+  const TriangularMdp mdp = build_mdp(sc, quiet());
+  const MdpState& start = mdp.state(mdp.decision_state(0, 0));
+  const Choice* on = find_choice(start, Action::on);
+  const Choice* off = find_choice(start, Action::off);
+  ASSERT_NE(on, nullptr);
+  ASSERT_NE(off, nullptr);
+  EXPECT_EQ(count_to(*on, mdp.coll()), mdp.particles());
+  EXPECT_EQ(count_to(*off, mdp.coll()), mdp.particles());
+  EXPECT_EQ(on->duration_s, 0.03125);
+  EXPECT_EQ(on->energy_loc_j, 0.25);
+  EXPECT_EQ(on->energy_j, 1.5625);
+  EXPECT_EQ(off->duration_s, 0.03125);
+  EXPECT_EQ(off->energy_loc_j, 0.0);
+  EXPECT_EQ(off->energy_j, 1.3125);
+}
+
 TEST(MdpBuilder, RefusesParticleCountsAboveTheMemoryCap) {
   const Scenario sc = load_scenario_text(scenario_yaml(), "fixture.yaml");
   BuildOptions o = quiet();

@@ -91,5 +91,44 @@ TEST(LinearDynamics, LqrGainSolvesTheDiscreteRiccatiEquation) {
   for (int k = 0; k < 2; ++k) EXPECT_LT(std::abs(ev[k]), 1.0);
 }
 
+// The linear robot's gain is the discrete-time LQR of the Euler model F = I + dt A, G = dt I with
+// weights q dt I and r dt I (docs/semantics.md), not the continuous-time LQR of (A, I, q I, r I).
+// A is symmetric with eigenvectors (1, 1)/sqrt2, (1, -1)/sqrt2 (eigenvalues -0.2, -0.4), so
+// both gains are V diag(k_j) V^T with scalar closed forms: the discrete k_j = g s f / (r' + g^2 s),
+// s the positive root of g^2 s^2 + (r' - q' g^2 - f^2 r') s - q' r' = 0 (f = 1 + dt lambda_j,
+// g = dt, q' = q dt, r' = r dt), and the continuous k_j = lambda_j + sqrt(lambda_j^2 + q / r).
+TEST(LinearDynamics, GainIsTheDiscreteLqrOfTheEulerModelNotTheContinuousOne) {
+  Scenario sc = scenario_of(RobotModel::linear2d);
+  sc.dt_s = 0.0125;
+  sc.controller.lqr_q = 10.0;
+  sc.controller.lqr_r = 1.0;
+  const RobotDynamics dyn(sc);
+  const double dt = sc.dt_s, q = 10.0, r = 1.0, lambda[2] = {-0.2, -0.4};
+  double k_disc[2], k_cont[2];
+  for (int j = 0; j < 2; ++j) {
+    const double f = 1 + dt * lambda[j], g = dt, qd = q * dt, rd = r * dt;
+    const double a = g * g, b = rd - qd * g * g - f * f * rd, c = -qd * rd;
+    const double s = (-b + std::sqrt(b * b - 4 * a * c)) / (2 * a);
+    k_disc[j] = g * s * f / (rd + g * g * s);
+    k_cont[j] = lambda[j] + std::sqrt(lambda[j] * lambda[j] + q / r);
+  }
+  // u = -K (x_hat - w) - A w: with w = 0 and x_hat a unit vector, u is minus a column of K.
+  Eigen::Matrix2d K;
+  for (int c = 0; c < 2; ++c) {
+    const double xh[kMaxStateDim] = {c == 0 ? 1.0 : 0.0, c == 1 ? 1.0 : 0.0, 0.0, 0.0};
+    double u[kMaxStateDim] = {};
+    dyn.control(xh, 0.0, 0.0, u);
+    K(0, c) = -u[0];
+    K(1, c) = -u[1];
+  }
+  const Eigen::Matrix2d expected{{0.5 * (k_disc[0] + k_disc[1]), 0.5 * (k_disc[0] - k_disc[1])},
+                                 {0.5 * (k_disc[0] - k_disc[1]), 0.5 * (k_disc[0] + k_disc[1])}};
+  const Eigen::Matrix2d continuous{{0.5 * (k_cont[0] + k_cont[1]), 0.5 * (k_cont[0] - k_cont[1])},
+                                   {0.5 * (k_cont[0] - k_cont[1]), 0.5 * (k_cont[0] + k_cont[1])}};
+  EXPECT_LT((K - expected).cwiseAbs().maxCoeff(), 1e-9) << K;
+  // The continuous gain is larger by O(dt): far more than any rounding.
+  EXPECT_GT((continuous - K).cwiseAbs().maxCoeff(), 1e-2) << continuous;
+}
+
 }  // namespace
 }  // namespace tradeoff

@@ -101,6 +101,36 @@ TEST(ClosedLoopRobot, ZeroNoiseSigmaOnMatchesThePrediction) {
   EXPECT_NEAR(out.energy_loc_j(sc), predicted.energy_loc_j, 1e-9);
 }
 
+// The colliding step is counted, as in the MDP (docs/semantics.md): a robot starting at 1 m/s
+// toward a wall 0.02 m ahead is inside it after its first step (x1 = 1.03125 m, no noise). Under
+// sigma_on it collides in that step with localization on (1 step, 42 W + 8 W for dt = 0.03125 s
+// = 1.5625 J), under sigma_off with it off (1.3125 J); either way its run ends there.
+TEST(ClosedLoopRobot, ACollidingStepIsCountedInDurationAndEnergy) {
+  Scenario sc = load_scenario_text(
+      scenario_yaml({{"obstacles", "[{polygon: [[1.02, 0.5], [1.5, 0.5], [1.5, 1.5], [1.02, 1.5]]}]"},
+                     {"initial_state", "[1.0, 1.0, 1.0, 0.0]"},
+                     {"waypoints", "[[2.0, 1.0], [3.0, 2.4], [4.0, 3.0]]"},
+                     {"abstraction", "{particles: 16, seed: 1}"}}),
+      "wall-ahead.yaml");
+  sc.sigma_w = 0.0;
+  sc.odometry.sigma = 0.0;
+  sc.localization.sigma = 0.0;
+  const SimulationSetup setup(sc);
+  const TriangularMdp mdp = build_mdp(sc, quiet_build());
+  for (const bool on : {true, false}) {
+    SCOPED_TRACE(on ? "sigma_on" : "sigma_off");
+    const RobotOutcome out = simulate_robot(sc, setup, reference(mdp, on), 7, 0);
+    EXPECT_TRUE(out.collided);
+    EXPECT_FALSE(out.reached_target);
+    EXPECT_EQ(out.final_i, 0);
+    EXPECT_EQ(out.steps_total, 1u);
+    EXPECT_EQ(out.steps_on, on ? 1u : 0u);
+    EXPECT_EQ(out.steps_boot, 0u);
+    EXPECT_EQ(out.duration_s(sc), 0.03125);
+    EXPECT_EQ(out.energy_j(sc), on ? 1.5625 : 1.3125);
+  }
+}
+
 // One integration step of the linear system whose waypoint is where it stands: the position
 // after the step is x0 + sigma_w sqrt(dt) xi, so P_coll for the half-plane x > x0 + d is
 // 1 - Phi(d / (sigma_w sqrt(dt))) (the same case as the abstraction's test, here in closed loop).
