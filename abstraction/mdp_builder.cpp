@@ -20,6 +20,7 @@
 #include "common/input_error.h"
 #include "common/memory.h"
 #include "common/progress.h"
+#include "common/worker_threads.h"
 
 namespace tradeoff {
 namespace {
@@ -391,8 +392,9 @@ TriangularMdp build_mdp(const Scenario& sc, const BuildOptions& options, BuildSt
       if (on_chain) builder.abandon_chain();
     }
   };
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker, false);
+  // Workers take columns from `next`: with fewer threads than asked (a thread limit) the calling
+  // thread's worker takes more of them.
+  std::vector<std::thread> pool = start_worker_threads(1, threads, [&](unsigned) { worker(false); });
   worker(on_chain);
   for (auto& t : pool) t.join();
   if (error) std::rethrow_exception(error);

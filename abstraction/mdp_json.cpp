@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "common/atomic_file.h"
+#include "common/bounded_json.h"
 #include "common/input_error.h"
 
 namespace tradeoff {
@@ -114,13 +115,7 @@ void write_mdp_json(const TriangularMdp& mdp, const std::string& path) {
 
 TriangularMdp read_mdp_json(std::istream& in, const std::string& source) {
   Reader r{source};
-  ordered_json root;
-  try {
-    root = ordered_json::parse(in);
-  } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for 1e999
-    // nlohmann reports a byte offset; turn it into a line for the user.
-    throw InputError(source, 0, "", std::string("not valid JSON: ") + e.what());
-  }
+  const ordered_json root = parse_bounded_json<ordered_json>(in, source);
   if (!root.is_object()) r.fail("(root)", "expected a JSON object");
   if (r.string(r.get(root, "format", "(root)"), "format") != "tradeoff-mdp")
     r.fail("format", "expected \"tradeoff-mdp\"");
@@ -228,6 +223,12 @@ TriangularMdp read_mdp_json(std::istream& in, const std::string& source) {
   }
   const std::string problem = mdp.check();
   if (!problem.empty()) r.fail("states", problem);
+  if (const auto d = mdp.structure_defect()) {
+    std::string path = "states[" + std::to_string(d->state) + "]";
+    if (d->choice >= 0) path += ".choices[" + std::to_string(d->choice) + "]";
+    if (d->transition >= 0) path += ".transitions[" + std::to_string(d->transition) + "]";
+    r.fail(path, d->problem);
+  }
   return mdp;
 }
 

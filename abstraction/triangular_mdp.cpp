@@ -1,5 +1,6 @@
 #include "abstraction/triangular_mdp.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace tradeoff {
@@ -100,6 +101,201 @@ std::string TriangularMdp::check() const {
     }
   }
   return "";
+}
+
+}  // namespace tradeoff
+
+namespace tradeoff {
+namespace {
+
+std::string state_name(const TriangularMdp& m, StateId s) {
+  const MdpState& st = m.state(s);
+  switch (st.kind) {
+    case StateKind::coll: return "coll";
+    case StateKind::targ: return "targ";
+    case StateKind::free: return "free";
+    case StateKind::decision: break;
+  }
+  if (!m.is_triangular()) return "state " + std::to_string(s);
+  return "s_" + std::to_string(st.i) + "^" + std::to_string(st.j);
+}
+
+std::optional<MdpDefect> reward_defect(const Choice& c, StateId s, int k, bool must_be_zero) {
+  const std::pair<const char*, double> rewards[] = {
+      {"energy_j", c.energy_j}, {"energy_loc_j", c.energy_loc_j}, {"duration_s", c.duration_s}};
+  for (const auto& [name, v] : rewards) {
+    if (!(v >= 0.0)) return MdpDefect{s, k, -1, std::string(name) + " is negative; expected a cost >= 0"};
+    if (v > kMaxRewardMagnitude)
+      return MdpDefect{s, k, -1, std::string(name) + " is above 10^12; expected a cost of at most 10^12"};
+    if (must_be_zero && v != 0.0)
+      return MdpDefect{s, k, -1, std::string(name) + " is not 0; expected no cost on " + action_name(c.action)};
+  }
+  return std::nullopt;
+}
+
+// Actions a state of the triangle offers (docs/semantics.md): names for the messages.
+std::string offered_text(const std::vector<Choice>& choices) {
+  std::string out;
+  for (const Choice& c : choices) out += std::string(out.empty() ? "" : ", ") + action_name(c.action);
+  return out.empty() ? "none" : out;
+}
+
+std::optional<MdpDefect> triangular_defect(const TriangularMdp& m) {
+  const int n = m.waypoints();
+  std::vector<int> sbo_target(static_cast<std::size_t>(n + 1), -1);  // m of sbo at decision point i
+  for (StateId s = 0; s < m.state_count(); ++s) {
+    const MdpState& st = m.state(s);
+    const std::string where = state_name(m, s);
+    if (st.reached > m.particles())
+      return MdpDefect{s, -1, -1, "reached " + std::to_string(st.reached) + " exceeds the particle count " +
+                                      std::to_string(m.particles())};
+    if (st.kind != StateKind::decision) {
+      if (st.choices.size() != 1 || st.choices[0].action != Action::stay)
+        return MdpDefect{s, -1, -1, where + " is absorbing: expected exactly one choice, stay, found " +
+                                        offered_text(st.choices)};
+      const Choice& c = st.choices[0];
+      if (c.transitions.size() != 1 || c.transitions[0].target != s)
+        return MdpDefect{s, 0, -1, where + " is absorbing: expected stay to loop back to it with probability 1"};
+      if (auto d = reward_defect(c, s, 0, true)) return d;
+      continue;
+    }
+    // Which actions this place of the triangle offers.
+    const int i = st.i, j = st.j;
+    std::vector<Action> allowed;
+    if (i == n) allowed = {Action::end};
+    else if (i == j) allowed = {Action::on, Action::off};
+    else allowed = {Action::off, Action::sbo};
+    bool seen[5] = {false, false, false, false, false};
+    for (std::size_t k = 0; k < st.choices.size(); ++k) {
+      const Choice& c = st.choices[k];
+      const int ck = static_cast<int>(k);
+      const bool ok = std::find(allowed.begin(), allowed.end(), c.action) != allowed.end();
+      if (!ok) {
+        std::string list;
+        for (Action a : allowed) list += std::string(list.empty() ? "" : ", ") + action_name(a);
+        const char* why = i == n ? "the last decision point offers only end"
+                        : i == j ? "a localized state offers on and off"
+                                 : "a state not localized at its own waypoint offers off and sbo: on needs a boot first";
+        return MdpDefect{s, ck, -1, std::string("action ") + action_name(c.action) + " is not offered at " + where +
+                                        " (" + why + "); expected one of " + list};
+      }
+      bool& twice = seen[static_cast<int>(c.action)];
+      if (twice) return MdpDefect{s, ck, -1, std::string("a second ") + action_name(c.action) + " choice at " + where};
+      twice = true;
+      if (auto d = reward_defect(c, s, ck, c.action == Action::end || st.reached == 0)) return d;
+      // Where this action can go.
+      std::vector<StateId> targets;
+      if (st.reached == 0) {
+        targets = {m.coll()};
+      } else if (c.action == Action::end) {
+        targets = {m.targ(), m.free()};
+      } else if (c.action == Action::on) {
+        targets = {m.decision_state(i + 1, i + 1), m.coll()};
+      } else if (c.action == Action::off) {
+        targets = {m.decision_state(i + 1, j), m.coll()};
+      } else {  // sbo: to s_m^m for one m > i, the same for every j at this i
+        targets = {m.coll()};
+        for (const Transition& t : c.transitions) {
+          if (t.target >= m.state_count()) break;
+          const MdpState& to = m.state(t.target);
+          if (to.kind == StateKind::decision && to.i == to.j && to.i > i) {
+            int& want = sbo_target[static_cast<std::size_t>(i)];
+            if (want >= 0 && want != to.i)
+              return MdpDefect{s, ck, -1, "sbo at " + where + " goes to s_" + std::to_string(to.i) + "^" +
+                                              std::to_string(to.i) + ", the sbo of another state at decision point " +
+                                              std::to_string(i) + " to s_" + std::to_string(want) + "^" +
+                                              std::to_string(want) + " (the boot ends at the same waypoint for every j)"};
+            want = to.i;
+            targets.push_back(t.target);
+            break;
+          }
+        }
+      }
+      for (std::size_t t = 0; t < c.transitions.size(); ++t) {
+        const StateId to = c.transitions[t].target;
+        const int ct = static_cast<int>(t);
+        if (std::find(targets.begin(), targets.end(), to) == targets.end()) {
+          std::string list;
+          for (StateId a : targets) list += std::string(list.empty() ? "" : " or ") + state_name(m, a);
+          return MdpDefect{s, ck, ct, std::string(action_name(c.action)) + " at " + where + " goes to " +
+                                          (to < m.state_count() ? state_name(m, to) : "state " + std::to_string(to)) +
+                                          "; expected " + list +
+                                          (st.reached == 0 ? " (the state is unreachable: reached 0)" : "")};
+        }
+        for (std::size_t u = 0; u < t; ++u)
+          if (c.transitions[u].target == to)
+            return MdpDefect{s, ck, ct, "target " + state_name(m, to) + " listed twice"};
+      }
+    }
+    for (Action a : allowed) {
+      if (seen[static_cast<int>(a)] || a == Action::sbo) continue;
+      return MdpDefect{s, -1, -1, where + " offers " + offered_text(st.choices) + "; expected " +
+                                      (i == n ? "end" : i == j ? "on and off" : "off (and sbo where the boot fits)")};
+    }
+  }
+  return std::nullopt;
+}
+
+std::optional<MdpDefect> general_defect(const TriangularMdp& m) {
+  const StateId count = static_cast<StateId>(m.state_count());
+  for (StateId s = 0; s < count; ++s) {
+    const MdpState& st = m.state(s);
+    // coll/targ/free are reachability targets here and may lead on (PRISM's export of our model
+    // sends them to the sink of one-shot rewards); a self-loop is the one choice of a sink.
+    const bool sink = st.choices.size() == 1 && st.choices[0].transitions.size() == 1 &&
+                      st.choices[0].transitions[0].target == s;
+    for (std::size_t k = 0; k < st.choices.size(); ++k) {
+      const Choice& c = st.choices[k];
+      if (auto d = reward_defect(c, s, static_cast<int>(k), sink)) return d;
+      for (std::size_t t = 0; t < c.transitions.size(); ++t)
+        if (c.transitions[t].target == s && !sink)
+          return MdpDefect{s, static_cast<int>(k), static_cast<int>(t),
+                           "a self-loop at " + state_name(m, s) +
+                               "; expected self-loops only as the one choice of an absorbing state"};
+    }
+  }
+  // No cycle (self-loops of absorbing states aside): iterative depth-first search.
+  std::vector<std::uint8_t> mark(count, 0);  // 0 new, 1 on the stack, 2 done
+  std::vector<std::pair<StateId, std::size_t>> stack;  // (state, next edge), edges flattened
+  auto edge = [&](StateId s, std::size_t e, StateId* to) {
+    for (const Choice& c : m.state(s).choices) {
+      if (e < c.transitions.size()) {
+        *to = c.transitions[e].target;
+        return true;
+      }
+      e -= c.transitions.size();
+    }
+    return false;
+  };
+  for (StateId root = 0; root < count; ++root) {
+    if (mark[root]) continue;
+    stack.push_back({root, 0});
+    mark[root] = 1;
+    while (!stack.empty()) {
+      auto& [s, e] = stack.back();
+      StateId to = 0;
+      if (!edge(s, e++, &to)) {
+        mark[s] = 2;
+        stack.pop_back();
+        continue;
+      }
+      if (to == s || to >= count) continue;
+      if (mark[to] == 1)
+        return MdpDefect{s, -1, -1, "a cycle through " + state_name(m, s) + " and " + state_name(m, to) +
+                                        "; expected an acyclic MDP"};
+      if (mark[to] == 0) {
+        mark[to] = 1;
+        stack.push_back({to, 0});
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<MdpDefect> TriangularMdp::structure_defect() const {
+  return is_triangular() ? triangular_defect(*this) : general_defect(*this);
 }
 
 }  // namespace tradeoff

@@ -59,6 +59,19 @@ struct MdpProvenance {
   std::uint64_t timeouts = 0;          // particles whose on-law hit timeout_s
 };
 
+// The first rule of docs/mdp-format.md an MDP breaks: where (state index, choice index or -1,
+// transition index or -1) and what.
+struct MdpDefect {
+  StateId state = 0;
+  int choice = -1;
+  int transition = -1;
+  std::string problem;
+};
+
+// Largest magnitude a reward (J or s) may have: beyond it sums over a schedule lose every
+// digit and the hull of the front (Qhull) cannot be computed. docs/mdp-format.md states it.
+inline constexpr double kMaxRewardMagnitude = 1e12;
+
 class TriangularMdp {
  public:
   TriangularMdp() = default;
@@ -89,6 +102,16 @@ class TriangularMdp {
   // transitions only to larger state indices or to self-loops of absorbing states); returns the
   // first violation, empty if none.
   std::string check() const;
+
+  // The structural rules of docs/mdp-format.md that a file read back must keep (the readers
+  // call it; hand-made MDPs in tests need not). Triangular: each state offers exactly the
+  // actions of its place in the triangle (on/off at s_i^i, off and maybe sbo at s_i^j, j < i,
+  // end at s_n^j, one stay self-loop at coll/targ/free), each action at most once, and every
+  // transition goes where that action can go (so the MDP is acyclic); unreachable states send
+  // everything to coll at cost 0; rewards are >= 0, at most kMaxRewardMagnitude, and 0 on stay and
+  // end. General: a self-loop only as the one choice of a state (a sink, at cost 0), no other
+  // cycle, rewards in range.
+  std::optional<MdpDefect> structure_defect() const;
 
   // A general acyclic MDP (e.g. read from PRISM explicit files) has no triangle: states are
   // given directly, coll/targ/free are the states whose kind says so (each at most one), and

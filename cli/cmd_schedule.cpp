@@ -15,6 +15,7 @@
 #include "cli/command.h"
 #include "cli/options.h"
 #include "common/atomic_file.h"
+#include "common/bounded_json.h"
 #include "common/input_error.h"
 #include "driver/prism_cli_options.h"
 #include "driver/prism_solver.h"
@@ -52,12 +53,7 @@ std::vector<Objective> front_objectives(const std::string& out_dir, const std::s
   const fs::path pj = fs::path(out_dir) / "pareto.json";
   std::ifstream in(pj);
   if (in) {
-    nlohmann::json root;
-    try {
-      root = nlohmann::json::parse(in);
-    } catch (const std::exception& e) {
-      throw InputError(pj.string(), 0, "", std::string("not valid JSON: ") + e.what());
-    }
+    const nlohmann::json root = parse_bounded_json<nlohmann::json>(in, pj.string());
     if (!root.contains("objectives") || !root["objectives"].is_array())
       throw InputError(pj.string(), 0, "objectives", "expected an array of objective names");
     std::vector<std::string> names;
@@ -65,7 +61,14 @@ std::vector<Objective> front_objectives(const std::string& out_dir, const std::s
       if (!n.is_string()) throw InputError(pj.string(), 0, "objectives", "expected objective names");
       names.push_back(n.get<std::string>());
     }
-    if (root.contains("tolerance") && root["tolerance"].is_number()) *tolerance = root["tolerance"].get<double>();
+    if (root.contains("tolerance")) {
+      // The front is recomputed with the tolerance it was made with; outside (0, 0.01) the hull
+      // refinement would not terminate (a negative tolerance) or say nothing (a huge one).
+      const nlohmann::json& t = root["tolerance"];
+      if (!t.is_number() || !(t.get<double>() > 0.0 && t.get<double>() < 1e-2))
+        throw InputError(pj.string(), 0, "tolerance", "expected a number in (0, 0.01), got " + t.dump());
+      *tolerance = t.get<double>();
+    }
     return parse_objectives(names, pj.string(), "objectives");
   }
   return {Objective::p_targ, Objective::p_coll, Objective::e_energy};

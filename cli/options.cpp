@@ -1,5 +1,6 @@
 #include "cli/options.h"
 
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <thread>
@@ -7,6 +8,53 @@
 #include "common/input_error.h"
 
 namespace tradeoff::cli {
+namespace {
+
+// Boost converts "-1" to an unsigned option by wrapping it (to 4294967295 or 2^64 - 1), so every
+// value given to an option of an unsigned type is checked for a minus sign before it is stored.
+template <class T>
+bool is_typed(const po::value_semantic* s) {
+  return dynamic_cast<const po::typed_value<T>*>(s) != nullptr ||
+         dynamic_cast<const po::typed_value<std::vector<T>>*>(s) != nullptr;
+}
+
+bool is_unsigned_option(const po::option_description& d) {
+  const po::value_semantic* s = d.semantic().get();
+  return is_typed<unsigned>(s) || is_typed<unsigned long>(s) || is_typed<unsigned long long>(s) ||
+         is_typed<unsigned short>(s);
+}
+
+void refuse_negative_unsigned(const std::string& command, const po::options_description& all,
+                              const po::parsed_options& parsed) {
+  for (const po::option& o : parsed.options) {
+    if (o.unregistered || o.string_key.empty()) continue;
+    const po::option_description* d = all.find_nothrow(o.string_key, false);
+    if (!d || !is_unsigned_option(*d)) continue;
+    for (const std::string& v : o.value) {
+      const auto first = v.find_first_not_of(" \t");
+      if (first != std::string::npos && v[first] == '-')
+        throw InputError("command line", 0, "--" + d->long_name(),
+                         "expected a non-negative integer, got '" + v + "' (see 'tradeoff " + command +
+                             " --help')");
+    }
+  }
+}
+
+// Values that parse but that no option means: NaN or infinity for any number (a loop bound or a
+// tolerance would never be reached), a negative memory cap, more threads than kMaxThreads.
+void refuse_out_of_range(const std::string& command, const po::variables_map& vm) {
+  for (const auto& [name, value] : vm) {
+    const double* d = boost::any_cast<double>(&value.value());
+    if (d && !std::isfinite(*d))
+      throw InputError("command line", 0, "--" + name,
+                       "expected a finite number (see 'tradeoff " + command + " --help')");
+  }
+  if (vm.count("max-memory") && vm["max-memory"].as<double>() < 0)
+    throw InputError("command line", 0, "--max-memory", "expected a number of MiB >= 0 (0 = half of physical memory)");
+  if (vm.count("threads")) (void)resolve_threads(vm["threads"].as<unsigned>());
+}
+
+}  // namespace
 
 bool parse_options(const std::string& command, const std::string& usage,
                    const po::options_description& visible,
@@ -16,12 +64,15 @@ bool parse_options(const std::string& command, const std::string& usage,
   all.add(visible);
   all.add_options()("help,h", "show this help");
   try {
-    po::store(po::command_line_parser(args).options(all).positional(positional).run(), vm);
+    const po::parsed_options parsed = po::command_line_parser(args).options(all).positional(positional).run();
+    refuse_negative_unsigned(command, all, parsed);
+    po::store(parsed, vm);
     if (vm.count("help")) {
       std::cout << "usage: tradeoff " << command << " " << usage << "\n\n" << visible << "\n";
       return false;
     }
     po::notify(vm);
+    refuse_out_of_range(command, vm);
   } catch (const po::error& e) {
     throw InputError("command line", 0, command,
                      std::string(e.what()) + " (see 'tradeoff " + command + " --help')");
@@ -30,6 +81,10 @@ bool parse_options(const std::string& command, const std::string& usage,
 }
 
 unsigned resolve_threads(unsigned requested) {
+  if (requested > kMaxThreads)
+    throw InputError("command line", 0, "--threads",
+                     "expected at most " + std::to_string(kMaxThreads) + " worker threads, got " +
+                         std::to_string(requested) + " (0 = every core)");
   if (requested > 0) return requested;
   unsigned hw = std::thread::hardware_concurrency();
   return hw == 0 ? 1 : hw;

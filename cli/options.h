@@ -11,13 +11,19 @@ namespace tradeoff::cli {
 namespace po = boost::program_options;
 
 // Parses `args` against `visible` (shown in --help) plus `positional`. Returns false if --help
-// was given (after printing usage to stdout), true otherwise.
+// was given (after printing usage to stdout), true otherwise. A negative value given to an option
+// of an unsigned type (--runs -1, --seed -1, --threads -1) is refused with the option's name
+// instead of wrapping around, and --threads above kMaxThreads is refused.
 bool parse_options(const std::string& command, const std::string& usage,
                    const po::options_description& visible,
                    const po::positional_options_description& positional,
                    const std::vector<std::string>& args, po::variables_map& vm);
 
-// Number of worker threads: the --threads value, or every core when 0.
+// The most worker threads --threads accepts (more would only hit the system's thread limit).
+inline constexpr unsigned kMaxThreads = 1024;
+
+// Number of worker threads: the --threads value, or every core when 0. InputError (--threads)
+// above kMaxThreads.
 unsigned resolve_threads(unsigned requested);
 
 // Creates OUT (and parents) if missing; InputError if it exists as a non-directory.

@@ -470,6 +470,11 @@ TriangularMdp read_explicit_model(const ExplicitSources& src, ExplicitReadInfo* 
   TriangularMdp mdp = TriangularMdp::general(std::move(tra.states), *labels.init);
   const std::string problem = mdp.check();
   if (!problem.empty()) throw InputError(src.tra_name, 0, "", problem);
+  if (const auto d = mdp.structure_defect()) {
+    std::string field = "state " + std::to_string(d->state);
+    if (d->choice >= 0) field += " choice " + std::to_string(d->choice);
+    throw InputError(src.tra_name, 0, field, d->problem);
+  }
   if (info_out) *info_out = std::move(info);
   return mdp;
 }

@@ -14,6 +14,7 @@
 #include "solver/evaluator.h"
 #include "solver/front_lp.h"
 #include "solver/weighted_sum.h"
+#include "common/worker_threads.h"
 
 namespace tradeoff {
 namespace {
@@ -302,11 +303,12 @@ class FrontBuilder {
       if (threads == 1 || batch.size() == 1) {
         for (std::size_t b = 0; b < batch.size(); ++b) work(b);
       } else {
-        std::vector<std::thread> pool;
-        for (unsigned t = 0; t < threads; ++t)
-          pool.emplace_back([&, t]() {
-            for (std::size_t b = t; b < batch.size(); b += threads) work(b);
-          });
+        auto stride = [&](unsigned t) {
+          for (std::size_t b = t; b < batch.size(); b += threads) work(b);
+        };
+        std::vector<std::thread> pool = start_worker_threads(0, threads, stride);
+        // Strides whose thread the system refused run here.
+        for (auto t = static_cast<unsigned>(pool.size()); t < threads; ++t) stride(t);
         for (auto& th : pool) th.join();
       }
       stats_.oracle_calls += batch.size();
@@ -342,6 +344,9 @@ ParetoFront compute_pareto_front(const TriangularMdp& mdp, const std::vector<Obj
                                  const ParetoOptions& options) {
   if (objectives.size() < 2 || objectives.size() > 4)
     throw std::invalid_argument("the Pareto front needs 2 to 4 objectives");
+  // A tolerance <= 0 (or NaN) would let the refinement find "new" points forever.
+  if (!(options.tolerance > 0.0 && options.tolerance < 1.0))
+    throw std::invalid_argument("the Pareto tolerance must be in (0, 1)");
   for (std::size_t a = 0; a < objectives.size(); ++a)
     for (std::size_t b = a + 1; b < objectives.size(); ++b)
       if (objectives[a] == objectives[b]) throw std::invalid_argument("objective listed twice");

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "common/bounded_json.h"
 #include "common/input_error.h"
 #include "solver/front_lp.h"
 #include "solver/pareto_report.h"
@@ -106,12 +107,7 @@ std::string p4(double v) { return fmt::format("{:.4f}", v); }
 FrontFile read_front_json(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InputError(path, 0, "", "cannot be read (run `tradeoff run` or `tradeoff pareto` first)");
-  nlohmann::json root;
-  try {
-    root = nlohmann::json::parse(in);
-  } catch (const std::exception& e) {
-    throw InputError(path, 0, "", std::string("not valid JSON: ") + e.what());
-  }
+  const nlohmann::json root = parse_bounded_json<nlohmann::json>(in, path);
   FrontFile f;
   f.scenario_name = root.value("scenario_name", std::string());
   if (!root.contains("objectives") || !root["objectives"].is_array())

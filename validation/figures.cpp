@@ -158,6 +158,7 @@ std::string front_names(const std::vector<Objective>& objectives) {
 }  // namespace tradeoff
 
 #include "validation/monte_carlo.h"
+#include "common/worker_threads.h"
 
 namespace tradeoff {
 
@@ -219,8 +220,7 @@ FigureSet make_run_figures(const Scenario& sc, const ParetoReport& report,
       jobs[k].result = run_gnuplot((fs::path(scripts) / jobs[k].script).string(), jobs[k].vars, fig.string(), part_log(k));
   };
   const unsigned threads = std::max(1u, std::min(2u, std::thread::hardware_concurrency()));
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
+  std::vector<std::thread> pool = start_worker_threads(1, threads, [&](unsigned) { worker(); });
   worker();
   for (auto& t : pool) t.join();
 

@@ -9,6 +9,7 @@
 
 #include "common/input_error.h"
 #include "common/progress.h"
+#include "common/worker_threads.h"
 
 namespace tradeoff {
 
@@ -85,9 +86,8 @@ ValidationResult run_monte_carlo(const Scenario& sc, const SimulationSetup& setu
       next = R;
     }
   };
-  std::vector<std::thread> pool;
   const unsigned threads = std::max(1u, options.threads);
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
+  std::vector<std::thread> pool = start_worker_threads(1, threads, [&](unsigned) { worker(); });
   worker();
   for (auto& t : pool) t.join();
   if (error) std::rethrow_exception(error);

@@ -15,6 +15,9 @@ TriangularMdp small_mdp() {
   m.state(0).choices.push_back(Choice{Action::off, {{m.decision_state(1, 0), 4, 1.0}}, 1.0 / 3.0, 0, 0.2});
   m.state(1).choices.push_back(Choice{Action::end, {{m.targ(), 1, 0.25}, {m.free(), 3, 0.75}}});
   m.state(2).choices.push_back(Choice{Action::end, {{m.targ(), 4, 1.0}}});
+  m.state(0).reached = 4;
+  m.state(1).reached = 4;
+  m.state(2).reached = 3;
   m.provenance().scenario_name = "small";
   m.provenance().law_duration_s = {1.5};
   return m;

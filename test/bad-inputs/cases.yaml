@@ -218,6 +218,54 @@
   args: [pareto, '{case}/mdp.json', -o, '{out}', -q]
   exit: 2
   stderr: [mdp.json, not valid JSON, 1e999]
+- name: mdp-json-deep-nesting
+  args: [pareto, '{case}/mdp.json', -o, '{out}', -q]
+  exit: 2
+  stderr: [mdp.json, nested deeper than 32 levels]
+- name: mdp-json-two-on-choices
+  args: [pareto, '{case}/mdp.json', -o, '{out}', -q]
+  exit: 2
+  stderr: [mdp.json, 'states[0].choices[1]', a second on choice at s_0^0]
+- name: mdp-json-end-at-initial
+  args: [pareto, '{case}/mdp.json', -o, '{out}', -q]
+  exit: 2
+  stderr: [mdp.json, 'states[0].choices[0]', action end is not offered at s_0^0, 'expected one of on, off']
+- name: mdp-json-stay-at-initial
+  args: [pareto, '{case}/mdp.json', -o, '{out}', -q]
+  exit: 2
+  stderr: [mdp.json, 'states[0].choices[0]', action stay is not offered at s_0^0]
+- name: mdp-json-on-before-boot
+  args: [pareto, '{case}/mdp.json', -o, '{out}', -q]
+  exit: 2
+  stderr: [mdp.json, 'states[1].choices[0]', action on is not offered at s_1^0, 'expected one of off, sbo']
+- name: mdp-json-cycle-to-initial
+  args: [pareto, '{case}/mdp.json', -o, '{out}', -q]
+  exit: 2
+  stderr: [mdp.json, 'states[1].choices[1].transitions[0]', off at s_1^0 goes to s_0^0, expected s_2^0 or coll]
+- name: mdp-json-decision-self-loop
+  args: [pareto, '{case}/mdp.json', -o, '{out}', -q]
+  exit: 2
+  stderr: [mdp.json, 'states[2].choices[1].transitions[0]', off at s_1^1 goes to s_1^1]
+- name: mdp-json-absorbing-transition
+  args: [pareto, '{case}/mdp.json', -o, '{out}', -q]
+  exit: 2
+  stderr: [mdp.json, 'states[21].choices[0]', coll is absorbing, loop back to it]
+- name: mdp-json-absorbing-reward
+  args: [pareto, '{case}/mdp.json', -o, '{out}', -q]
+  exit: 2
+  stderr: [mdp.json, 'states[22].choices[0]', energy_j is not 0, no cost on stay]
+- name: mdp-json-huge-energy
+  args: [pareto, '{case}/mdp.json', -o, '{out}', -q]
+  exit: 2
+  stderr: [mdp.json, 'states[0].choices[1]', energy_j is above 10^12]
+- name: mdp-json-negative-duration
+  args: [pareto, '{case}/mdp.json', -o, '{out}', -q]
+  exit: 2
+  stderr: [mdp.json, 'states[2].choices[0]', duration_s is negative]
+- name: mdp-json-general-cycle
+  args: [pareto, '{case}/mdp.json', -o, '{out}', -q]
+  exit: 2
+  stderr: [mdp.json, 'states[3]', a cycle through state 3 and state 1, expected an acyclic MDP]
 - name: explicit-bad-header
   args: [pareto, '{case}/model.tra', -o, '{out}', -q]
   exit: 2

@@ -1,0 +1,41 @@
+// parse_bounded_json: nlohmann::json parsing for every JSON file the tool reads back (mdp.json,
+// pareto.json), with the nesting depth bounded so that a hostile file ("[[[[...") is refused
+// with an InputError instead of exhausting the stack. It checks syntax and depth only; the
+// caller checks the content. Header-only so that each library keeps its own JSON dependency.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <istream>
+#include <string>
+
+#include "common/input_error.h"
+
+namespace tradeoff {
+
+// Deepest nesting of arrays and objects accepted in an input JSON file. The tool's own files
+// need at most 7 levels (mdp.json: root, states, a state, choices, a choice, transitions, a pair).
+inline constexpr int kMaxJsonDepth = 32;
+
+// Parses `in` as Json (nlohmann::json or nlohmann::ordered_json). Throws InputError naming
+// `source` for a syntax error, a number out of range (1e999) or nesting deeper than kMaxJsonDepth.
+template <class Json>
+Json parse_bounded_json(std::istream& in, const std::string& source) {
+  struct TooDeep {};
+  const auto limit = [](int depth, typename Json::parse_event_t event, Json&) {
+    if ((event == Json::parse_event_t::object_start || event == Json::parse_event_t::array_start) &&
+        depth >= kMaxJsonDepth)
+      throw TooDeep{};
+    return true;
+  };
+  try {
+    return Json::parse(in, limit);
+  } catch (const TooDeep&) {
+    throw InputError(source, 0, "", "arrays and objects nested deeper than " + std::to_string(kMaxJsonDepth) +
+                                        " levels; expected at most " + std::to_string(kMaxJsonDepth));
+  } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for 1e999
+    throw InputError(source, 0, "", std::string("not valid JSON: ") + e.what());
+  }
+}
+
+}  // namespace tradeoff
