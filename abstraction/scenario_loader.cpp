@@ -13,6 +13,7 @@
 #include "abstraction/geometry.h"
 #include "abstraction/simulation_setup.h"
 #include "common/input_error.h"
+#include "common/one_line_text.h"
 
 namespace tradeoff {
 
@@ -141,6 +142,15 @@ class Loader {
     if (!v.IsScalar()) fail(v, field, "expected a string");
     return v.Scalar();
   }
+  // A name that reaches the comments of generated files: one line of printable text.
+  std::string name(const YAML::Node& v, const std::string& field) const {
+    const std::string text = string(v, field);
+    if (find_control_character(text) != std::string::npos)
+      fail(v, field, "a control character (newline, tab, ...) in '" + one_line_text(text) +
+                         "'; expected a name on one line of printable characters");
+    if (text.size() > 200) fail(v, field, "expected a name of at most 200 characters");
+    return text;
+  }
 
   Point2 point(const YAML::Node& v, const std::string& field) const {
     if (!v.IsSequence() || v.size() != 2) fail(v, field, "expected a point [x_m, y_m]");
@@ -149,6 +159,9 @@ class Loader {
 
   Polygon polygon(const YAML::Node& v, const std::string& field) const {
     if (!v.IsSequence()) fail(v, field, "expected a polygon: a list of at least 3 points [x_m, y_m]");
+    if (v.size() > kMaxPolygonVertices)
+      fail(v, field, "a polygon of " + std::to_string(v.size()) + " vertices; expected at most " +
+                         std::to_string(kMaxPolygonVertices));
     Polygon poly;
     for (std::size_t k = 0; k < v.size(); ++k)
       poly.push_back(point(v[k], field + "[" + std::to_string(k) + "]"));
@@ -177,7 +190,7 @@ Scenario Loader::load(const YAML::Node& root) const {
                         "workspace", "trajectory", "localization_module", "power", "abstraction",
                         "objectives"});
   Scenario sc;
-  sc.name = root["name"].IsDefined() ? string(root["name"], "name")
+  sc.name = root["name"].IsDefined() ? name(root["name"], "name")
                                      : std::filesystem::path(source_).stem().string();
 
   const YAML::Node model = required(root, "", "model");
@@ -255,13 +268,18 @@ Scenario Loader::load(const YAML::Node& root) const {
     for (std::size_t k = 0; k < obs.size(); ++k) {
       const std::string path = "workspace.obstacles[" + std::to_string(k) + "]";
       check_keys(obs[k], path, {"name", "polygon"});
-      w.obstacle_names.push_back(obs[k]["name"].IsDefined() ? string(obs[k]["name"], path + ".name")
+      w.obstacle_names.push_back(obs[k]["name"].IsDefined() ? name(obs[k]["name"], path + ".name")
                                                             : "obstacle-" + std::to_string(k + 1));
       w.obstacles.push_back(polygon(required(obs[k], path, "polygon"), path + ".polygon"));
     }
   }
   const YAML::Node target = required(ws, "workspace", "target");
   w.target = polygon(target, "workspace.target");
+  std::size_t vertices = w.target.size();
+  for (const Polygon& p : w.obstacles) vertices += p.size();
+  if (vertices > kMaxWorkspaceVertices)
+    fail(ws, "workspace", std::to_string(vertices) + " polygon vertices in all (obstacles and target); expected at most " +
+                              std::to_string(kMaxWorkspaceVertices));
 
   const YAML::Node tr = required(root, "", "trajectory");
   check_keys(tr, "trajectory", {"initial_state", "waypoints"});
@@ -370,11 +388,20 @@ Scenario load_scenario_text(const std::string& text, const std::string& source_n
 }
 
 Scenario load_scenario(const std::string& path) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+    throw InputError(path, 0, "", "not a regular file; expected a scenario YAML file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, 0, "", "cannot open the scenario file (does it exist?)");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return load_scenario_text(ss.str(), path);
+  // Read at most one byte more than the limit, so that a file growing meanwhile is refused too.
+  std::string text(kMaxScenarioBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > kMaxScenarioBytes)
+    throw InputError(path, 0, "", "larger than " + std::to_string(kMaxScenarioBytes >> 20) +
+                                      " MiB; expected a scenario YAML file of at most 1 MiB");
+  return load_scenario_text(text, path);
 }
 
 }  // namespace tradeoff

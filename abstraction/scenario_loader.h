@@ -8,6 +8,15 @@
 
 namespace tradeoff {
 
+// Limits that keep the work bounded (docs/scenario-format.md states them): the file's size, and
+// the vertices of one polygon and of all polygons (every collision test near a boundary is
+// linear in the vertex count, the self-intersection check quadratic in a polygon's).
+inline constexpr std::size_t kMaxScenarioBytes = 1 << 20;
+inline constexpr std::size_t kMaxPolygonVertices = 1000;
+inline constexpr std::size_t kMaxWorkspaceVertices = 2000;
+
+// Refuses a path that is not a regular file (a directory, /dev/zero, a pipe) or is larger than
+// kMaxScenarioBytes before reading it.
 Scenario load_scenario(const std::string& path);
 // For tests and fuzzing: parse YAML text; `source_name` is used in error messages.
 Scenario load_scenario_text(const std::string& yaml_text, const std::string& source_name);

@@ -12,6 +12,7 @@
 #include "cli/options.h"
 #include "common/atomic_file.h"
 #include "common/input_error.h"
+#include "common/one_line_text.h"
 #include "solver/objective.h"
 #include "validation/design_comparison.h"
 #include "validation/figures.h"
@@ -22,7 +23,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string front_rows(const FrontFile& f) {
-  std::string s = "# Pareto vertices of " + f.scenario_name + ": vertex P_targ P_coll E_energy E_energy_loc E_duration\n";
+  std::string s = "# Pareto vertices of " + one_line_text(f.scenario_name) + ": vertex P_targ P_coll E_energy E_energy_loc E_duration\n";
   for (std::size_t v = 0; v < f.vertices.size(); ++v) {
     const ObjectiveValues& x = f.vertices[v];
     s += fmt::format("{} {:.10g} {:.10g} {:.10g} {:.10g} {:.10g}\n", v + 1, x.p_targ, x.p_coll, x.energy_j,

@@ -3,6 +3,8 @@
 #include <charconv>
 #include <system_error>
 
+#include "common/one_line_text.h"
+
 namespace tradeoff::exporters {
 
 std::string format_double(double value) {
@@ -70,10 +72,12 @@ std::vector<std::string> action_labels(const MdpState& st) {
 std::vector<std::string> provenance_lines(const TriangularMdp& mdp) {
   const MdpProvenance& p = mdp.provenance();
   std::vector<std::string> lines;
-  const std::string name = p.scenario_name.empty() ? "(unnamed)" : p.scenario_name;
+  // Names and versions come from the scenario or from an mdp.json read back: one line each, so
+  // that no input can add a line to the model (docs/reliability.md).
+  const std::string name = p.scenario_name.empty() ? "(unnamed)" : one_line_text(p.scenario_name);
   lines.push_back("scenario:    " + name +
-                  (p.scenario_hash.empty() ? "" : "  (hash " + p.scenario_hash + ")"));
-  const std::string version = p.tool_version.empty() ? std::string(TRADEOFF_VERSION) : p.tool_version;
+                  (p.scenario_hash.empty() ? "" : "  (hash " + one_line_text(p.scenario_hash) + ")"));
+  const std::string version = p.tool_version.empty() ? std::string(TRADEOFF_VERSION) : one_line_text(p.tool_version);
   if (mdp.is_triangular()) {
     lines.push_back("abstraction: N = " + std::to_string(mdp.particles()) +
                     " particles per state, seed " + std::to_string(p.seed) + ", tradeoff " +

@@ -9,12 +9,12 @@
 #include <stdexcept>
 #include <thread>
 
+#include "common/worker_threads.h"
 #include "solver/compiled_mdp.h"
 #include "solver/convex_hull.h"
 #include "solver/evaluator.h"
 #include "solver/front_lp.h"
 #include "solver/weighted_sum.h"
-#include "common/worker_threads.h"
 
 namespace tradeoff {
 namespace {

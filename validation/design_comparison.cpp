@@ -9,6 +9,7 @@
 
 #include "common/bounded_json.h"
 #include "common/input_error.h"
+#include "common/one_line_text.h"
 #include "solver/front_lp.h"
 #include "solver/pareto_report.h"
 #include "solver/query.h"
@@ -179,7 +180,8 @@ Comparison compare_designs(const TriangularMdp& mdp_a, const FrontFile& front_a,
 }
 
 std::string comparison_markdown(const Comparison& c) {
-  std::string s = fmt::format("# Design comparison: A = {}, B = {}\n\n", c.name_a, c.name_b);
+  std::string s = fmt::format("# Design comparison: A = {}, B = {}\n\n", markdown_text(c.name_a),
+                              markdown_text(c.name_b));
   s += "For each bound on the expected duration: the largest P_targ, the smallest P_coll, and the least "
        "E_energy among the schedules reaching that P_targ (with its P_coll), each an exact LP over the "
        "design's MDP.\n\n";
@@ -188,7 +190,7 @@ std::string comparison_markdown(const Comparison& c) {
   for (const ComparisonRow& r : c.rows)
     for (int k = 0; k < 2; ++k) {
       const DesignAnswer& d = k == 0 ? r.a : r.b;
-      const std::string name = fmt::format("{} {}", k == 0 ? "A" : "B", k == 0 ? c.name_a : c.name_b);
+      const std::string name = fmt::format("{} {}", k == 0 ? "A" : "B", markdown_text(k == 0 ? c.name_a : c.name_b));
       if (!d.feasible)
         s += fmt::format("| {} | {} | infeasible | | | | | {} |\n", r.bound.text(), name, k == 0 ? r.verdict : "");
       else
@@ -213,7 +215,7 @@ void write_comparison_csv(const Comparison& c, std::ostream& out) {
   for (const ComparisonRow& r : c.rows)
     for (int k = 0; k < 2; ++k) {
       const DesignAnswer& d = k == 0 ? r.a : r.b;
-      out << '"' << r.bound.text() << "\"," << (k == 0 ? "A" : "B") << ',' << (k == 0 ? c.name_a : c.name_b) << ','
+      out << '"' << r.bound.text() << "\"," << (k == 0 ? "A" : "B") << ',' << csv_field(k == 0 ? c.name_a : c.name_b) << ','
           << (d.feasible ? "yes" : "no") << ',' << plain_decimal(d.p_targ_max) << ',' << plain_decimal(d.p_coll_min)
           << ',' << plain_decimal(d.energy_j) << ',' << plain_decimal(d.p_coll_at_best) << ','
           << plain_decimal(d.duration_s) << ',' << r.verdict << '\n';

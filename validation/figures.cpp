@@ -14,6 +14,8 @@
 #include <unistd.h>
 
 #include "common/atomic_file.h"
+#include "common/one_line_text.h"
+#include "common/worker_threads.h"
 
 extern char** environ;
 
@@ -67,8 +69,9 @@ bool gnuplot_available() {
 }
 
 std::string gnuplot_quote(const std::string& s) {
+  // A control character (a newline from a scenario name) would end gnuplot's command: escaped.
   std::string out = "'";
-  for (char c : s) {
+  for (char c : one_line_text(s)) {
     if (c == '\'') out += "''";
     else out += c;
   }
@@ -158,7 +161,6 @@ std::string front_names(const std::vector<Objective>& objectives) {
 }  // namespace tradeoff
 
 #include "validation/monte_carlo.h"
-#include "common/worker_threads.h"
 
 namespace tradeoff {
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <fmt/format.h>
 
+#include "common/one_line_text.h"
 #include "validation/validation_files.h"
 
 namespace tradeoff {
@@ -57,8 +58,9 @@ std::string run_report_markdown(const RunReportInput& in) {
   const DesignAnalysis& d = *in.design;
   const ParetoReport& rep = d.report;
   std::string s;
-  s += fmt::format("# Trade-off analysis: {}\n\n", sc.name);
-  s += fmt::format("- scenario `{}` (model {}, hash {}), {} waypoints\n", sc.name, robot_model_name(sc.model),
+  const std::string name = one_line_text(sc.name);
+  s += fmt::format("# Trade-off analysis: {}\n\n", name);
+  s += fmt::format("- scenario `{}` (model {}, hash {}), {} waypoints\n", name, robot_model_name(sc.model),
                    sc.source_hash, sc.waypoint_count());
   // The linear model's covariance is the same either way, so the setting is named only where it acts.
   const std::string covariance =

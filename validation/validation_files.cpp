@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <ostream>
 
+#include "common/one_line_text.h"
 #include "solver/pareto_report.h"
 
 namespace tradeoff {
@@ -64,7 +65,7 @@ void write_validation_csv(const std::vector<ValidationResult>& results, std::ost
   for (const ValidationResult& r : results)
     for (Objective o : all_objectives()) {
       const Interval& iv = r.simulated(o);
-      out << r.name << ',' << objective_name(o) << ',' << r.runs << ',' << plain_decimal(r.predicted.get(o)) << ','
+      out << csv_field(r.name) << ',' << objective_name(o) << ',' << r.runs << ',' << plain_decimal(r.predicted.get(o)) << ','
           << plain_decimal(iv.estimate) << ',' << plain_decimal(iv.low) << ',' << plain_decimal(iv.high) << ','
           << plain_decimal(iv.half_width()) << ',' << (iv.contains(r.predicted.get(o)) ? "yes" : "no") << '\n';
     }
@@ -82,7 +83,7 @@ std::string validation_table(const std::vector<ValidationResult>& results) {
           is_probability(o) ? fmt::format("{:+.2f} pp", 100.0 * (iv.estimate - p))
                             : (p != 0.0 ? fmt::format("{:+.2f}%", 100.0 * (iv.estimate - p) / std::abs(p))
                                         : fmt::format("{:+.1f}", iv.estimate - p));
-      s += fmt::format("| {} | {} | {} | {} | [{}, {}] | {} | {} |\n", r.name, objective_name(o),
+      s += fmt::format("| {} | {} | {} | {} | [{}, {}] | {} | {} |\n", markdown_text(r.name), objective_name(o),
                        format_objective(o, p), format_objective(o, iv.estimate), format_objective(o, iv.low),
                        format_objective(o, iv.high), diff, iv.contains(p) ? "yes" : "**NO**");
     }
@@ -90,7 +91,7 @@ std::string validation_table(const std::vector<ValidationResult>& results) {
 }
 
 void write_trajectory_data(const ValidationResult& result, std::ostream& out) {
-  out << "# sample closed-loop runs of schedule " << result.name << ": time_s x_m y_m status"
+  out << "# sample closed-loop runs of schedule " << one_line_text(result.name) << ": time_s x_m y_m status"
       << " (0 off, 1 booting, 2 on); one block per run\n";
   for (std::size_t r = 0; r < result.trajectories.size(); ++r) {
     if (r > 0) out << "\n\n";

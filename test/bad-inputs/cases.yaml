@@ -154,6 +154,62 @@
   args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
   exit: 2
   stderr: [scenario.yaml, ':30:', field 'rover', 'only allowed with model: rover']
+- name: yaml-polygon-too-many-vertices
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [scenario.yaml, ':21:', 'workspace.obstacles[0].polygon', a polygon of 1500 vertices, expected at most 1000]
+- name: yaml-workspace-too-many-vertices
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [scenario.yaml, ':18:', field 'workspace', 2404 polygon vertices in all, expected at most 2000]
+- name: yaml-name-with-newline
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [scenario.yaml, ':2:', field 'name', a control character, 'tiny\x0amodule evil', one line of printable characters]
+- name: yaml-obstacle-name-with-tab
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [scenario.yaml, ':20:', 'workspace.obstacles[0].name', a control character]
+- name: cli-scenario-not-a-regular-file
+  args: [abstract, /dev/zero, -o, '{out}', -q]
+  exit: 2
+  stderr: [/dev/zero, not a regular file, expected a scenario YAML file]
+- name: cli-scenario-is-a-directory
+  args: [abstract, '{case}', -o, '{out}', -q]
+  exit: 2
+  stderr: [not a regular file]
+- name: cli-runs-negative
+  args: [run, '{case}/scenario.yaml', -o, '{out}', -q, --runs, '-1']
+  exit: 2
+  stderr: [field '--runs', expected a non-negative integer, got '-1']
+- name: cli-seed-negative
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q, --seed, '-1']
+  exit: 2
+  stderr: [field '--seed', expected a non-negative integer, got '-1']
+- name: cli-threads-negative
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q, --threads, '-1']
+  exit: 2
+  stderr: [field '--threads', expected a non-negative integer]
+- name: cli-particles-negative
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q, '--particles=-5']
+  exit: 2
+  stderr: [field '--particles', expected a non-negative integer, got '-5']
+- name: cli-threads-too-many
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q, --threads, '200000']
+  exit: 2
+  stderr: [field '--threads', expected at most 1024 worker threads, got 200000]
+- name: cli-max-memory-negative
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q, --max-memory, '-1']
+  exit: 2
+  stderr: [field '--max-memory', expected a number of MiB >= 0]
+- name: cli-tolerance-not-finite
+  args: [pareto, '{case}/mdp.json', -o, '{out}', -q, --min-p-targ, nan]
+  exit: 2
+  stderr: [field '--min-p-targ', expected a finite number]
+- name: schedule-front-negative-tolerance
+  args: [schedule, '{case}', --vertex, '1']
+  exit: 2
+  stderr: [pareto.json, field 'tolerance', 'expected a number in (0, 0.01), got -1e-09']
 - name: cli-particles-over-memory-cap
   args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q, --particles, '4000000000', --max-memory, '64']
   exit: 2
