@@ -1,9 +1,11 @@
 // `tradeoff pareto OUT | SCENARIO.yaml -o OUT | MODEL.tra`: the exact Pareto front of the MDP
 // with the embedded solver. Prints the paper's table (sigma_on row, every vertex, energy saved)
 // and writes OUT/pareto.csv and OUT/pareto.json (docs/solver.md).
+#include <algorithm>
 #include <filesystem>
 #include <fmt/format.h>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "abstraction/mdp_json.h"
@@ -30,6 +32,13 @@ bool has_extension(const std::string& path, std::initializer_list<const char*> e
   for (const char* x : exts)
     if (e == x) return true;
   return false;
+}
+
+TriangularMdp read_explicit_checked(const std::string& path, std::optional<exporters::ExplicitReadInfo>* info) {
+  exporters::ExplicitReadInfo read;
+  TriangularMdp mdp = exporters::read_explicit_model(path, &read);
+  *info = std::move(read);
+  return mdp;
 }
 
 int run_pareto(const std::vector<std::string>& args) {
@@ -70,6 +79,7 @@ int run_pareto(const std::vector<std::string>& args) {
   std::optional<Scenario> scenario;
   if (!scenario_path.empty()) scenario = load_scenario(scenario_path);
   TriangularMdp mdp;
+  std::optional<exporters::ExplicitReadInfo> explicit_info;
   std::error_code ec;
   if (fs::is_directory(input, ec)) {
     if (out_dir.empty()) out_dir = input;
@@ -77,7 +87,7 @@ int run_pareto(const std::vector<std::string>& args) {
     if (fs::exists(json, ec)) {
       mdp = read_mdp_json(json.string());
     } else if (fs::exists(fs::path(input) / "model.tra", ec)) {
-      mdp = exporters::read_explicit_model(input);
+      mdp = read_explicit_checked(input, &explicit_info);
     } else {
       throw InputError(input, 0, "", "holds neither mdp.json (run `tradeoff abstract` first) nor model.tra");
     }
@@ -92,7 +102,7 @@ int run_pareto(const std::vector<std::string>& args) {
     print_abstraction_summary(std::cout, *scenario, mdp, stats);
   } else if (has_extension(input, {".tra"})) {
     if (out_dir.empty()) out_dir = fs::path(input).parent_path().string();
-    mdp = exporters::read_explicit_model(input);
+    mdp = read_explicit_checked(input, &explicit_info);
   } else if (has_extension(input, {".json"})) {
     if (out_dir.empty()) out_dir = fs::path(input).parent_path().string();
     mdp = read_mdp_json(input);
@@ -109,6 +119,21 @@ int run_pareto(const std::vector<std::string>& args) {
     objectives = scenario_objectives(*scenario);
   else
     objectives = {Objective::p_targ, Objective::p_coll, Objective::e_energy};
+
+  // An objective over a reward structure that no .trew file gave would be 0 for every schedule.
+  if (explicit_info)
+    for (Objective o : objectives) {
+      const char* reward = o == Objective::e_energy       ? "energy"
+                           : o == Objective::e_energy_loc ? "energy_loc"
+                           : o == Objective::e_duration   ? "duration"
+                                                          : nullptr;
+      const auto& read = explicit_info->rewards_read;
+      if (reward && std::find(read.begin(), read.end(), reward) == read.end())
+        throw InputError(explicit_info->tra_path, 0, "--objectives",
+                         std::string(objective_name(o)) + " needs the reward structure \"" + reward +
+                             "\", which no .trew file next to it gives; expected a file whose first line is "
+                             "# Reward structure \"" + reward + "\" (or named MODEL-" + reward + ".trew)");
+    }
 
   if (solver == "prism-games") {
     PrismParetoResult games = prism_games_pareto(mdp, objectives, prism, out_dir, 0.0);

@@ -60,13 +60,22 @@ int run_simulate(const std::vector<std::string>& args) {
   mc.seed = vm.count("seed") ? seed : sc.seed;
   mc.threads = resolve_threads(threads);
   mc.show_progress = !quiet;
-  std::vector<ValidationResult> results;
+  // Every schedule is read and checked against the MDP (each row's actions offered there)
+  // before the first closed-loop run.
+  std::vector<Schedule> schedules;
+  std::vector<ObjectiveValues> predicted;
   for (const std::string& file : schedule_files) {
-    const Schedule schedule = read_schedule_csv(file);
+    schedules.push_back(read_schedule_csv(file));
+    const Schedule& schedule = schedules.back();
     if (schedule.waypoints() != mdp.waypoints())
       throw InputError(file, 0, "i", fmt::format("the schedule has {} decision points, the MDP {}",
                                                  schedule.waypoints(), mdp.waypoints()));
-    ValidationResult r = run_monte_carlo(sc, setup, schedule, evaluate_schedule(mdp, schedule), mc);
+    predicted.push_back(evaluate_schedule(mdp, schedule));
+  }
+  std::vector<ValidationResult> results;
+  for (std::size_t k = 0; k < schedule_files.size(); ++k) {
+    const std::string& file = schedule_files[k];
+    ValidationResult r = run_monte_carlo(sc, setup, schedules[k], predicted[k], mc);
     r.name = fs::path(file).stem().string();
     r.schedule_file = file;
     results.push_back(std::move(r));

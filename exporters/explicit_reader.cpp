@@ -490,7 +490,13 @@ TriangularMdp read_explicit_model(const std::string& path, ExplicitReadInfo* inf
   auto lab = open(prefix + ".lab", "label");
   std::vector<std::unique_ptr<std::ifstream>> trews;
   ExplicitSources src{tra.get(), prefix + ".tra", lab.get(), prefix + ".lab", {}};
-  for (const auto& [p, name] : find_trew(prefix)) {
+  const auto found = find_trew(prefix);
+  // Without a reward file every energy and duration would silently be 0.
+  if (found.empty())
+    throw InputError(prefix + "-energy.trew", 0, "",
+                     "no reward file next to " + prefix + ".tra; expected " + prefix + "-energy.trew (and -energy_loc, "
+                     "-duration, as `tradeoff export` writes them) or PRISM's " + prefix + "1.trew ...");
+  for (const auto& [p, name] : found) {
     trews.push_back(open(p, "reward"));
     src.trew.push_back({trews.back().get(), p});
   }

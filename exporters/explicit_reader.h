@@ -30,7 +30,7 @@ struct ExplicitReadInfo {
 // <prefix>-<name>.trew (ours), each named by its first comment line `# Reward structure "x"`.
 // Throws InputError with file:line for: rows of a choice not summing to 1 (within 1e-9), unknown
 // states, unsorted or malformed rows, counts not matching the header, cycles other than
-// probability-1 self-loops, and missing or ambiguous labels.
+// probability-1 self-loops, missing or ambiguous labels, and (path overload) no .trew at all.
 TriangularMdp read_explicit_model(const std::string& path, ExplicitReadInfo* info = nullptr);
 
 // The same from streams (tests, fuzzing); names are used in messages.

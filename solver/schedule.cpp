@@ -43,6 +43,12 @@ void Schedule::set_probability(int i, int j, Action a, double p) {
   p_[index(i, j)][c] = p;
 }
 
+void Schedule::set_line(int i, int j, int line, const std::string& source) {
+  if (line_.empty()) line_.assign(p_.size(), 0);
+  line_[index(i, j)] = line;
+  source_ = source;
+}
+
 bool Schedule::is_deterministic(int i, int j) const {
   for (double p : p_[index(i, j)])
     if (p > 1.0 - 1e-12) return true;
@@ -93,10 +99,25 @@ Policy policy_from_schedule(const TriangularMdp& mdp, const Schedule& schedule) 
     double total = 0.0;
     for (double p : schedule.distribution(st.i, st.j)) total += p;
     const std::string where = "s_" + std::to_string(st.i) + "^" + std::to_string(st.j);
+    const std::string source = schedule.source().empty() ? "schedule" : schedule.source();
+    const int line = schedule.line(st.i, st.j);
     if (std::abs(total - 1.0) > 1e-9)
-      throw InputError("schedule", 0, where, "probabilities sum to " + std::to_string(total) + ", not 1");
-    if (std::abs(covered - total) > 1e-9)
-      throw InputError("schedule", 0, where, "gives probability to an action the MDP does not offer there");
+      throw InputError(source, line, where, "probabilities sum to " + std::to_string(total) + ", not 1");
+    if (std::abs(covered - total) > 1e-9) {
+      std::string offered;
+      for (const Choice& c : st.choices) offered += std::string(offered.empty() ? "" : ", ") + action_name(c.action);
+      for (Action a : Schedule::kActions) {
+        const double p = schedule.probability(st.i, st.j, a);
+        bool offers = false;
+        for (const Choice& c : st.choices) offers = offers || c.action == a;
+        if (p > 0.0 && !offers)
+          throw InputError(source, line, action_name(a),
+                           "row i=" + std::to_string(st.i) + ", j=" + std::to_string(st.j) + " gives probability " +
+                               (std::ostringstream() << p).str() + " to " + action_name(a) + ", which " + where +
+                               " does not offer; it offers " + offered);
+      }
+      throw InputError(source, line, where, "gives probability to an action the MDP does not offer there");
+    }
   }
   return policy;
 }
@@ -203,6 +224,7 @@ Schedule read_schedule_csv(std::istream& in, const std::string& source_name) {
     if (seen[k]) throw InputError(source_name, r.line, "row", "state (i, j) listed twice");
     seen[k] = 1;
     for (std::size_t a = 0; a < 4; ++a) s.set_probability(r.i, r.j, Schedule::kActions[a], r.p[a]);
+    s.set_line(r.i, r.j, r.line, source_name);
   }
   for (int i = 0; i <= n; ++i)
     for (int j = 0; j <= i; ++j)

@@ -37,15 +37,24 @@ class Schedule {
   // The most probable action at s_i^j (the first of kActions on ties).
   Action likeliest(int i, int j) const;
 
+  // Where the schedule was read from, for messages: the file and the line of each row (0 when
+  // unknown, e.g. for a schedule computed in memory).
+  const std::string& source() const { return source_; }
+  int line(int i, int j) const { return line_.empty() ? 0 : line_[index(i, j)]; }
+  void set_line(int i, int j, int line, const std::string& source);
+
  private:
   std::size_t index(int i, int j) const;
   int n_ = 0;
   std::vector<std::array<double, 4>> p_;
+  std::string source_;
+  std::vector<int> line_;
 };
 
 // Policy (per MDP choice) <-> Schedule (per (i, j) and action) on a triangular MDP. The
 // conversion to a Policy throws InputError if the schedule gives positive probability to an
-// action the MDP does not offer at that state, or if a distribution does not sum to 1 (1e-9).
+// action the MDP does not offer at that state (naming the row's file and line, and the actions
+// the state offers), or if a distribution does not sum to 1 (1e-9).
 Schedule schedule_from_policy(const TriangularMdp& mdp, const Policy& policy);
 Policy policy_from_schedule(const TriangularMdp& mdp, const Schedule& schedule);
 

@@ -354,6 +354,18 @@
   args: [pareto, '{case}/model.tra', -o, '{out}', -q]
   exit: 2
   stderr: ['model.tra:2:', state 1 has no transition (a deadlock)]
+- name: explicit-missing-trew
+  args: [pareto, '{case}/model.tra', -o, '{out}', -q]
+  exit: 2
+  stderr: [model-energy.trew, no reward file next to, model.tra, model1.trew]
+- name: explicit-no-energy-reward
+  args: [pareto, '{case}/model.tra', -o, '{out}', -q]
+  exit: 2
+  stderr: [model.tra, E_energy needs the reward structure "energy", no .trew file]
+- name: explicit-decision-self-loop
+  args: [pareto, '{case}/model.tra', -o, '{out}', -q]
+  exit: 2
+  stderr: [model.tra, 'state 0 choice 1', a self-loop at state 0]
 - name: schedule-bad-header
   args: [simulate, '{case}', --schedule, '{case}/schedule.csv', -R, '10', -q]
   exit: 2
@@ -394,6 +406,18 @@
   args: [simulate, '{case}', --schedule, '{case}/schedule.csv', -R, '10', -q]
   exit: 2
   stderr: [schedule.csv, field 'rows', 'no row for i=0, j=0', every 0 <= j <= i <= 100000 is needed]
+- name: schedule-sbo-at-start
+  args: [simulate, '{case}', --schedule, '{case}/schedule.csv', -R, '10', -q]
+  exit: 2
+  stderr: [schedule.csv, ':2:', field 'sbo', 'row i=0, j=0 gives probability 1 to sbo', s_0^0 does not offer, 'it offers on, off']
+- name: schedule-on-at-last-waypoint
+  args: [simulate, '{case}', --schedule, '{case}/schedule.csv', -R, '10', -q]
+  exit: 2
+  stderr: [schedule.csv, ':17:', field 'on', s_5^0 does not offer, it offers end]
+- name: schedule-on-before-boot
+  args: [simulate, '{case}', --schedule, '{case}/schedule.csv', -R, '10', -q]
+  exit: 2
+  stderr: [schedule.csv, ':5:', field 'on', s_2^0 does not offer, 'it offers sbo, off']
 - name: prism-adversary-bad-header
   parser: adversary
   file: adv.tra
