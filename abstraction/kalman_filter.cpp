@@ -1,5 +1,6 @@
 #include "abstraction/kalman_filter.h"
 
+#include <limits>
 #include <stdexcept>
 
 namespace tradeoff {
@@ -42,11 +43,24 @@ Cov covariance_update(Cov& P, double sigma) {
 Cov steady_state_covariance(const Cov& F, const Cov& Qd, double sigma, int steps) {
   if (steps < 1) throw std::invalid_argument("steady_state_covariance: steps must be >= 1");
   Cov P = Cov::Zero(F.rows(), F.cols());
+  // The iteration converges geometrically; when rounding noise (huge noise against small
+  // measurement noise) keeps the change above the threshold, it stops once the change has not
+  // decreased for kStall iterations instead of running all 200000.
+  constexpr int kStall = 1000;
+  double best = std::numeric_limits<double>::infinity();
+  int since_best = 0;
   for (int it = 0; it < 200000; ++it) {
     Cov next = riccati_period(P, F, Qd, sigma, steps);
     const double change = (next - P).cwiseAbs().maxCoeff();
     P = next;
+    if (!P.allFinite()) break;  // diverged: the caller refuses it
     if (change <= 1e-15 * (1.0 + P.cwiseAbs().maxCoeff())) break;
+    if (change < best) {
+      best = change;
+      since_best = 0;
+    } else if (++since_best >= kStall) {
+      break;
+    }
   }
   return P;
 }

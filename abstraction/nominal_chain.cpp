@@ -26,12 +26,19 @@ NominalChain compute_nominal_chain(const Scenario& sc, const RobotDynamics& dyn,
   const int timeout_steps = static_cast<int>(std::lround(sc.controller.timeout_s / sc.dt_s));
   const double reach2 = sc.controller.reach_radius_m * sc.controller.reach_radius_m;
   const double eps2 = sc.controller.eps_mean_m * sc.controller.eps_mean_m;
+  const double workspace2 = std::pow(sc.workspace.x_max_m - sc.workspace.x_min_m, 2) +
+                            std::pow(sc.workspace.y_max_m - sc.workspace.y_min_m, 2);
   // Q is constant for the linear system; for the unicycle it depends on where it is linearized.
   const bool linear = sc.model == RobotModel::linear2d;
   Cov q_linear;
-  if (linear)
+  if (linear) {
     q_linear = steady_state_covariance(dyn.transition_jacobian(chain.initial.data()), Qd,
                                        sensors.sigma_localization, sensors.localization_steps);
+    if (!q_linear.allFinite())
+      throw InputError(sc.source_path, 0, "process_noise.sigma_w",
+                       "the steady-state covariance with localization on is not finite; expected a smaller "
+                       "process_noise.sigma_w (or sensors.localization.sigma)");
+  }
 
   std::array<double, kMaxStateDim> x = chain.initial;
   Cov P = Cov::Zero(n, n);  // s_0^0: the initial state is known exactly
@@ -41,10 +48,23 @@ NominalChain compute_nominal_chain(const Scenario& sc, const RobotDynamics& dyn,
     const Point2 w = sc.waypoints[static_cast<std::size_t>(i - 1)];
     NominalLaw law;
     int reach_step = -1, trigger_step = -1;
+    const std::string law_name = "law " + std::to_string(i) + " (toward trajectory.waypoints[" + std::to_string(i - 1) + "])";
     for (int t = 0; t < 4 * timeout_steps && (reach_step < 0 || trigger_step < 0); ++t) {
       covariance_predict(P, dyn.transition_jacobian(x.data()), Qd);
       dyn.control(x.data(), w.x_m, w.y_m, u);
       dyn.predict(x.data(), u);
+      // Non-finite numbers would make every later comparison false and the work unbounded; a
+      // position variance beyond the workspace's size means the noise swamps the model.
+      if (!P.allFinite() || P(0, 0) > workspace2 || P(1, 1) > workspace2)
+        throw InputError(sc.source_path, 0, "process_noise.sigma_w",
+                         law_name + ": the filter's position variance exceeds the workspace's size (squared) after " + std::to_string(t + 1) +
+                             " steps; expected a smaller process_noise.sigma_w (or sensor sigmas)");
+      for (int d = 0; d < n; ++d)
+        if (!std::isfinite(x[static_cast<std::size_t>(d)]))
+          throw InputError(sc.source_path, 0, "controller",
+                           law_name + ": the noise-free closed loop's state is no longer finite after " +
+                               std::to_string(t + 1) + " steps; expected controller gains, v_min_mps and dt_s "
+                               "that keep the closed loop stable");
       const double dx = x[0] - w.x_m, dy = x[1] - w.y_m, d2 = dx * dx + dy * dy;
       if (reach_step < 0 && d2 < reach2) reach_step = t + 1;
       if (++since_measurement >= sensors.localization_steps) {
@@ -55,6 +75,10 @@ NominalChain compute_nominal_chain(const Scenario& sc, const RobotDynamics& dyn,
                                : steady_state_covariance(dyn.transition_jacobian(x.data()), Qd,
                                                          sensors.sigma_localization,
                                                          sensors.localization_steps);
+          if (!q.allFinite())
+            throw InputError(sc.source_path, 0, "process_noise.sigma_w",
+                             law_name + ": the steady-state covariance with localization on is not finite; "
+                             "expected a smaller process_noise.sigma_w (or sensors.localization.sigma)");
           if ((P - q).cwiseAbs().maxCoeff() < sc.controller.eps_var) {
             trigger_step = t + 1;
             law.belief_mean = x;

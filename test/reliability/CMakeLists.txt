@@ -1,7 +1,9 @@
 # Reliability: the bad-input corpus of test/bad-inputs/ through the built `tradeoff`, and atomic
-# outputs under interruption (SIGINT/SIGTERM) and output-directory reuse.
+# outputs under interruption (SIGINT/SIGTERM) and output-directory reuse; hostile scenarios and
+# input text reaching the writers.
 tradeoff_test(bad_inputs_test bad_inputs_test.cpp tradeoff_driver yaml-cpp)
 tradeoff_test(atomic_outputs_test atomic_outputs_test.cpp tradeoff_common)
+tradeoff_test(hostile_inputs_test hostile_inputs_test.cpp tradeoff_validation tradeoff_exporters)
 foreach(t bad_inputs_test atomic_outputs_test)
   add_dependencies(${t} tradeoff)
 endforeach()
