@@ -120,7 +120,7 @@ int run_schedule(const std::vector<std::string>& args) {
       ("objectives", po::value(&objectives_text), "objectives of the front (default: those of OUT/pareto.json)")
       ("scenario", po::value(&scenario_path), "scenario YAML whose `objectives` set the front's")
       ("output,o", po::value(&output), "schedule file (default OUT/schedule.csv)")
-      ("threads,j", po::value(&threads)->default_value(0), "worker threads (0 = every core)");
+      ("threads,j", po::value(&threads)->default_value(0), "worker threads (0 = every core; at most 1024)");
   add_prism_options(opts, prism);
   po::positional_options_description pos;
   pos.add("out", 1);

@@ -34,7 +34,7 @@ int run_simulate(const std::vector<std::string>& args) {
       ("runs,R", po::value(&runs)->default_value(10000), "closed-loop runs per schedule")
       ("seed", po::value(&seed), "random seed (default: the scenario's)")
       ("scenario", po::value(&scenario_path), "scenario YAML (default: OUT/scenario.yaml)")
-      ("threads,j", po::value(&threads)->default_value(0), "worker threads (0 = every core)")
+      ("threads,j", po::value(&threads)->default_value(0), "worker threads (0 = every core; at most 1024)")
       ("quiet,q", po::bool_switch(&quiet), "no progress display on stderr");
   po::positional_options_description pos;
   pos.add("out", 1);

@@ -17,7 +17,7 @@ void add_abstraction_options(po::options_description& opts, AbstractionOptions& 
   opts.add_options()
       ("particles,N", po::value(&ab.particles), "particles per belief (default: the scenario's)")
       ("seed", po::value(&ab.seed), "random seed (default: the scenario's)")
-      ("threads,j", po::value(&ab.threads)->default_value(0), "worker threads (0 = every core)")
+      ("threads,j", po::value(&ab.threads)->default_value(0), "worker threads (0 = every core; at most 1024)")
       ("max-memory", po::value(&ab.max_memory_mb)->default_value(0),
        "refuse to allocate more than this many MiB (0 = half of physical memory)")
       ("force", po::bool_switch(&ab.force), "reuse an output directory made from another scenario")
