@@ -310,6 +310,18 @@ Scenario Loader::load(const YAML::Node& root) const {
   check_keys(pw, "power", {"base_w"});
   sc.base_power_w = non_negative_or(pw, "power", "base_w", 0.0);
   if (!pw["base_w"].IsDefined()) fail(pw, "power.base_w", "missing (required)");
+  // Bounds that keep every cost far below the MDP's reward limit (10^12) and every law's step
+  // count an int: a robot, not a power plant; a law of at most 10^6 integration steps.
+  if (sc.base_power_w > 1e5) fail(pw["base_w"], "power.base_w", "expected at most 10^5 W");
+  if (sc.localization_module.on_power_w > 1e5)
+    fail(lm["on_power_w"], "localization_module.on_power_w", "expected at most 10^5 W");
+  if (sc.localization_module.boot_energy_j > 1e8)
+    fail(lm["boot_energy_j"], "localization_module.boot_energy_j", "expected at most 10^8 J");
+  for (const auto& [seconds, key] : {std::pair{sc.controller.timeout_s, "controller.timeout_s"},
+                                     std::pair{sc.localization_module.boot_time_s, "localization_module.boot_time_s"}})
+    if (seconds / sc.dt_s > 1e6)
+      fail(std::string(key) == "controller.timeout_s" ? root["controller"]["timeout_s"] : lm["boot_time_s"], key,
+           "expected at most 10^6 integration steps (" + std::string(key) + " / dt_s)");
 
   if (const YAML::Node ab = root["abstraction"]; ab.IsDefined()) {
     check_keys(ab, "abstraction", {"particles", "seed", "covariance", "belief"});

@@ -170,6 +170,14 @@
   args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
   exit: 2
   stderr: [scenario.yaml, ':20:', 'workspace.obstacles[0].name', a control character]
+- name: yaml-power-huge
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [scenario.yaml, ':27:', power.base_w, expected at most 10^5 W]
+- name: yaml-timeout-too-many-steps
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [scenario.yaml, ':15:', controller.timeout_s, expected at most 10^6 integration steps]
 - name: cli-scenario-not-a-regular-file
   args: [abstract, /dev/zero, -o, '{out}', -q]
   exit: 2
