@@ -14,6 +14,8 @@
 #include <unistd.h>
 
 #include "common/atomic_file.h"
+#include "common/one_line_text.h"
+#include "common/worker_threads.h"
 
 extern char** environ;
 
@@ -67,8 +69,9 @@ bool gnuplot_available() {
 }
 
 std::string gnuplot_quote(const std::string& s) {
+  // A control character (a newline from a scenario name) would end gnuplot's command: escaped.
   std::string out = "'";
-  for (char c : s) {
+  for (char c : one_line_text(s)) {
     if (c == '\'') out += "''";
     else out += c;
   }
@@ -219,8 +222,7 @@ FigureSet make_run_figures(const Scenario& sc, const ParetoReport& report,
       jobs[k].result = run_gnuplot((fs::path(scripts) / jobs[k].script).string(), jobs[k].vars, fig.string(), part_log(k));
   };
   const unsigned threads = std::max(1u, std::min(2u, std::thread::hardware_concurrency()));
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
+  std::vector<std::thread> pool = start_worker_threads(1, threads, [&](unsigned) { worker(); });
   worker();
   for (auto& t : pool) t.join();
 

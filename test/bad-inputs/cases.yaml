@@ -154,6 +154,70 @@
   args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
   exit: 2
   stderr: [scenario.yaml, ':30:', field 'rover', 'only allowed with model: rover']
+- name: yaml-polygon-too-many-vertices
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [scenario.yaml, ':21:', 'workspace.obstacles[0].polygon', a polygon of 1500 vertices, expected at most 1000]
+- name: yaml-workspace-too-many-vertices
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [scenario.yaml, ':18:', field 'workspace', 2404 polygon vertices in all, expected at most 2000]
+- name: yaml-name-with-newline
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [scenario.yaml, ':2:', field 'name', a control character, 'tiny\x0amodule evil', one line of printable characters]
+- name: yaml-obstacle-name-with-tab
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [scenario.yaml, ':20:', 'workspace.obstacles[0].name', a control character]
+- name: yaml-power-huge
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [scenario.yaml, ':27:', power.base_w, expected at most 10^5 W]
+- name: yaml-timeout-too-many-steps
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [scenario.yaml, ':15:', controller.timeout_s, expected at most 10^6 integration steps]
+- name: cli-scenario-not-a-regular-file
+  args: [abstract, /dev/zero, -o, '{out}', -q]
+  exit: 2
+  stderr: [/dev/zero, not a regular file, expected a scenario YAML file]
+- name: cli-scenario-is-a-directory
+  args: [abstract, '{case}', -o, '{out}', -q]
+  exit: 2
+  stderr: [not a regular file]
+- name: cli-runs-negative
+  args: [run, '{case}/scenario.yaml', -o, '{out}', -q, --runs, '-1']
+  exit: 2
+  stderr: [field '--runs', expected a non-negative integer, got '-1']
+- name: cli-seed-negative
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q, --seed, '-1']
+  exit: 2
+  stderr: [field '--seed', expected a non-negative integer, got '-1']
+- name: cli-threads-negative
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q, --threads, '-1']
+  exit: 2
+  stderr: [field '--threads', expected a non-negative integer]
+- name: cli-particles-negative
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q, '--particles=-5']
+  exit: 2
+  stderr: [field '--particles', expected a non-negative integer, got '-5']
+- name: cli-threads-too-many
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q, --threads, '200000']
+  exit: 2
+  stderr: [field '--threads', expected at most 1024 worker threads, got 200000]
+- name: cli-max-memory-negative
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q, --max-memory, '-1']
+  exit: 2
+  stderr: [field '--max-memory', expected a number of MiB >= 0]
+- name: cli-tolerance-not-finite
+  args: [pareto, '{case}/mdp.json', -o, '{out}', -q, --min-p-targ, nan]
+  exit: 2
+  stderr: [field '--min-p-targ', expected a finite number]
+- name: schedule-front-negative-tolerance
+  args: [schedule, '{case}', --vertex, '1']
+  exit: 2
+  stderr: [pareto.json, field 'tolerance', 'expected a number in (0, 0.01), got -1e-09']
 - name: cli-particles-over-memory-cap
   args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q, --particles, '4000000000', --max-memory, '64']
   exit: 2
@@ -218,6 +282,54 @@
   args: [pareto, '{case}/mdp.json', -o, '{out}', -q]
   exit: 2
   stderr: [mdp.json, not valid JSON, 1e999]
+- name: mdp-json-deep-nesting
+  args: [pareto, '{case}/mdp.json', -o, '{out}', -q]
+  exit: 2
+  stderr: [mdp.json, nested deeper than 32 levels]
+- name: mdp-json-two-on-choices
+  args: [pareto, '{case}/mdp.json', -o, '{out}', -q]
+  exit: 2
+  stderr: [mdp.json, 'states[0].choices[1]', a second on choice at s_0^0]
+- name: mdp-json-end-at-initial
+  args: [pareto, '{case}/mdp.json', -o, '{out}', -q]
+  exit: 2
+  stderr: [mdp.json, 'states[0].choices[0]', action end is not offered at s_0^0, 'expected one of on, off']
+- name: mdp-json-stay-at-initial
+  args: [pareto, '{case}/mdp.json', -o, '{out}', -q]
+  exit: 2
+  stderr: [mdp.json, 'states[0].choices[0]', action stay is not offered at s_0^0]
+- name: mdp-json-on-before-boot
+  args: [pareto, '{case}/mdp.json', -o, '{out}', -q]
+  exit: 2
+  stderr: [mdp.json, 'states[1].choices[0]', action on is not offered at s_1^0, 'expected one of off, sbo']
+- name: mdp-json-cycle-to-initial
+  args: [pareto, '{case}/mdp.json', -o, '{out}', -q]
+  exit: 2
+  stderr: [mdp.json, 'states[1].choices[1].transitions[0]', off at s_1^0 goes to s_0^0, expected s_2^0 or coll]
+- name: mdp-json-decision-self-loop
+  args: [pareto, '{case}/mdp.json', -o, '{out}', -q]
+  exit: 2
+  stderr: [mdp.json, 'states[2].choices[1].transitions[0]', off at s_1^1 goes to s_1^1]
+- name: mdp-json-absorbing-transition
+  args: [pareto, '{case}/mdp.json', -o, '{out}', -q]
+  exit: 2
+  stderr: [mdp.json, 'states[21].choices[0]', coll is absorbing, loop back to it]
+- name: mdp-json-absorbing-reward
+  args: [pareto, '{case}/mdp.json', -o, '{out}', -q]
+  exit: 2
+  stderr: [mdp.json, 'states[22].choices[0]', energy_j is not 0, no cost on stay]
+- name: mdp-json-huge-energy
+  args: [pareto, '{case}/mdp.json', -o, '{out}', -q]
+  exit: 2
+  stderr: [mdp.json, 'states[0].choices[1]', energy_j is above 10^12]
+- name: mdp-json-negative-duration
+  args: [pareto, '{case}/mdp.json', -o, '{out}', -q]
+  exit: 2
+  stderr: [mdp.json, 'states[2].choices[0]', duration_s is negative]
+- name: mdp-json-general-cycle
+  args: [pareto, '{case}/mdp.json', -o, '{out}', -q]
+  exit: 2
+  stderr: [mdp.json, 'states[3]', a cycle through state 3 and state 1, expected an acyclic MDP]
 - name: explicit-bad-header
   args: [pareto, '{case}/model.tra', -o, '{out}', -q]
   exit: 2
@@ -250,6 +362,18 @@
   args: [pareto, '{case}/model.tra', -o, '{out}', -q]
   exit: 2
   stderr: ['model.tra:2:', state 1 has no transition (a deadlock)]
+- name: explicit-missing-trew
+  args: [pareto, '{case}/model.tra', -o, '{out}', -q]
+  exit: 2
+  stderr: [model-energy.trew, no reward file next to, model.tra, model1.trew]
+- name: explicit-no-energy-reward
+  args: [pareto, '{case}/model.tra', -o, '{out}', -q]
+  exit: 2
+  stderr: [model.tra, E_energy needs the reward structure "energy", no .trew file]
+- name: explicit-decision-self-loop
+  args: [pareto, '{case}/model.tra', -o, '{out}', -q]
+  exit: 2
+  stderr: [model.tra, 'state 0 choice 1', a self-loop at state 0]
 - name: schedule-bad-header
   args: [simulate, '{case}', --schedule, '{case}/schedule.csv', -R, '10', -q]
   exit: 2
@@ -290,6 +414,18 @@
   args: [simulate, '{case}', --schedule, '{case}/schedule.csv', -R, '10', -q]
   exit: 2
   stderr: [schedule.csv, field 'rows', 'no row for i=0, j=0', every 0 <= j <= i <= 100000 is needed]
+- name: schedule-sbo-at-start
+  args: [simulate, '{case}', --schedule, '{case}/schedule.csv', -R, '10', -q]
+  exit: 2
+  stderr: [schedule.csv, ':2:', field 'sbo', 'row i=0, j=0 gives probability 1 to sbo', s_0^0 does not offer, 'it offers on, off']
+- name: schedule-on-at-last-waypoint
+  args: [simulate, '{case}', --schedule, '{case}/schedule.csv', -R, '10', -q]
+  exit: 2
+  stderr: [schedule.csv, ':17:', field 'on', s_5^0 does not offer, it offers end]
+- name: schedule-on-before-boot
+  args: [simulate, '{case}', --schedule, '{case}/schedule.csv', -R, '10', -q]
+  exit: 2
+  stderr: [schedule.csv, ':5:', field 'on', s_2^0 does not offer, 'it offers sbo, off']
 - name: prism-adversary-bad-header
   parser: adversary
   file: adv.tra
