@@ -11,6 +11,12 @@ CollisionMap::CollisionMap(const Workspace& workspace, double robot_radius_m, do
     : ws_(workspace), radius_(robot_radius_m) {
   x0_ = ws_.x_min_m;
   y0_ = ws_.y_min_m;
+  const double w = ws_.x_max_m - ws_.x_min_m, h = ws_.y_max_m - ws_.y_min_m;
+  auto cells_for = [&](double c) { return std::max(1.0, std::ceil(w / c)) * std::max(1.0, std::ceil(h / c)); };
+  if (cells_for(cell_m) > static_cast<double>(kMaxCells)) {
+    cell_m = std::max(cell_m, std::sqrt(w * h / static_cast<double>(kMaxCells)));
+    while (cells_for(cell_m) > static_cast<double>(kMaxCells)) cell_m *= 1.0625;
+  }
   inv_cell_ = 1.0 / cell_m;
   nx_ = std::max(1, static_cast<int>(std::ceil((ws_.x_max_m - ws_.x_min_m) / cell_m)));
   ny_ = std::max(1, static_cast<int>(std::ceil((ws_.y_max_m - ws_.y_min_m) / cell_m)));

@@ -5,6 +5,7 @@
 // obstacle, or leaves the workspace bounds. Immutable after construction; thread-safe to read.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -14,7 +15,12 @@ namespace tradeoff {
 
 class CollisionMap {
  public:
+  // The raster has at most kMaxCells cells (one byte each): a workspace too large for cells of
+  // `cell_m` gets larger cells, which leaves every answer exact (more points fall back to the
+  // polygon test) and bounds the map's memory whatever the bounds.
+  static constexpr std::size_t kMaxCells = std::size_t{1} << 22;
   CollisionMap(const Workspace& workspace, double robot_radius_m, double cell_m = 0.02);
+  std::size_t cell_count() const { return cells_.size(); }
 
   bool collides(double x, double y) const {
     const double fx = (x - x0_) * inv_cell_, fy = (y - y0_) * inv_cell_;

@@ -20,6 +20,7 @@
 #include "common/input_error.h"
 #include "common/memory.h"
 #include "common/progress.h"
+#include "common/worker_threads.h"
 
 namespace tradeoff {
 namespace {
@@ -391,10 +392,12 @@ TriangularMdp build_mdp(const Scenario& sc, const BuildOptions& options, BuildSt
       if (on_chain) builder.abandon_chain();
     }
   };
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker, false);
-  worker(on_chain);
-  for (auto& t : pool) t.join();
+  run_worker_threads(
+      threads, [&](unsigned t) { worker(t == 0 && on_chain); },
+      [&] {
+        next = n + 1;
+        if (on_chain) builder.abandon_chain();
+      });
   if (error) std::rethrow_exception(error);
   prov.timeouts = timeouts;
 

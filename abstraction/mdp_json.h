@@ -3,6 +3,7 @@
 // reports the JSON path of the first problem; the writer is deterministic (fixed key order).
 #pragma once
 
+#include <cstddef>
 #include <iosfwd>
 #include <string>
 
@@ -16,5 +17,11 @@ void write_mdp_json(const TriangularMdp& mdp, const std::string& path);  // atom
 // Throws InputError naming `source_name` and the offending field on any problem.
 TriangularMdp read_mdp_json(std::istream& in, const std::string& source_name);
 TriangularMdp read_mdp_json(const std::string& path);
+
+// Reading parses the whole document first: about kMdpJsonBytesPerFileByte bytes of memory per
+// byte of file (measured, docs/reliability.md). This overload refuses (InputError) a file whose
+// reading would need more than `max_memory_bytes`, before reading it.
+inline constexpr std::size_t kMdpJsonBytesPerFileByte = 40;
+TriangularMdp read_mdp_json(const std::string& path, std::size_t max_memory_bytes);
 
 }  // namespace tradeoff

@@ -1,5 +1,6 @@
 // `tradeoff abstract SCENARIO -o OUT`: builds the triangular MDP by particle simulation and
-// writes OUT/mdp.json (plus every exported model format, see exporters), then a summary.
+// writes OUT/mdp.json (plus every exported model format, see exporters), then a summary. The
+// files are staged and moved into OUT together (docs/reliability.md).
 #include <filesystem>
 #include <fmt/format.h>
 #include <iostream>
@@ -10,6 +11,7 @@
 #include "cli/command.h"
 #include "cli/options.h"
 #include "cli/pipeline.h"
+#include "common/staged_directory.h"
 
 namespace tradeoff::cli {
 namespace {
@@ -30,11 +32,15 @@ int run_abstract(const std::vector<std::string>& args) {
 
   const Scenario sc = load_scenario(scenario_path);
   check_abstraction_memory(sc, ab);
-  prepare_output_directory(out_dir, sc, ab.force);
+  // Staged and moved into OUT whole, under OUT's lock (common/staged_directory.h).
+  StagedDirectory staged(out_dir);
+  check_output_reuse(out_dir, sc, ab.force);
+  write_scenario_stamp(staged.path(), sc);
   BuildStats stats;
   const TriangularMdp mdp = abstract_scenario(sc, ab, &stats);
-  write_mdp_json(mdp, (std::filesystem::path(out_dir) / "mdp.json").string());
-  write_all_exports(mdp, sc, out_dir);
+  write_mdp_json(mdp, (std::filesystem::path(staged.path()) / "mdp.json").string());
+  write_all_exports(mdp, sc, staged.path());
+  staged.commit();
   print_abstraction_summary(std::cout, sc, mdp, stats);
   return kOk;
 }

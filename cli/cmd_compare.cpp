@@ -2,7 +2,7 @@
 // the same mission (e.g. the hardware IPC vs IPC2) from their `tradeoff run` outputs: for each
 // duration bound which design reaches which P_targ / P_coll at what energy (exact LPs), where
 // one dominates the other, and both fronts in one figure. Writes DIR/compare.md, compare.csv,
-// DIR/figures/compare_fronts.{svg,png}.
+// DIR/figures/compare_fronts.{svg,png}, staged and moved into DIR together.
 #include <filesystem>
 #include <fmt/format.h>
 #include <iostream>
@@ -11,7 +11,9 @@
 #include "cli/command.h"
 #include "cli/options.h"
 #include "common/atomic_file.h"
+#include "cli/pipeline.h"
 #include "common/input_error.h"
+#include "common/staged_directory.h"
 #include "solver/objective.h"
 #include "validation/design_comparison.h"
 #include "validation/figures.h"
@@ -35,12 +37,15 @@ int run_compare(const std::vector<std::string>& args) {
   po::options_description opts("options");
   std::string dir_a, dir_b, out_dir, durations = "<=130,<=120,=90";
   bool no_figures = false;
+  double max_memory_mb = 0;
   opts.add_options()
       ("a", po::value(&dir_a)->required(), "OUT_A (a `tradeoff run` output directory)")
       ("b", po::value(&dir_b)->required(), "OUT_B")
       ("output,o", po::value(&out_dir), "where to write (default: OUT_A/../compare)")
       ("durations", po::value(&durations)->default_value(durations), "duration bounds in s: <=D or =D, comma-separated")
-      ("no-figures", po::bool_switch(&no_figures), "do not run gnuplot");
+      ("no-figures", po::bool_switch(&no_figures), "do not run gnuplot")
+      ("max-memory", po::value(&max_memory_mb)->default_value(0),
+       "refuse to read inputs needing more than this many MiB (0 = half of physical memory)");
   po::positional_options_description pos;
   pos.add("a", 1).add("b", 1);
   po::variables_map vm;
@@ -48,20 +53,22 @@ int run_compare(const std::vector<std::string>& args) {
     return kOk;
   const auto bounds = parse_duration_bounds(durations, "--durations");
   if (out_dir.empty()) out_dir = (fs::path(dir_a).lexically_normal().parent_path() / "compare").string();
-  ensure_output_directory(out_dir);
+  const std::size_t memory_cap = memory_cap_bytes(max_memory_mb);
+  // DIR is locked and its files staged, then moved in together (docs/reliability.md).
+  StagedDirectory staged(out_dir);
 
-  auto load = [](const std::string& dir) {
+  auto load = [&](const std::string& dir) {
     const fs::path json = fs::path(dir) / "mdp.json";
     std::error_code ec;
     if (!fs::exists(json, ec)) throw InputError(json.string(), 0, "", "not found (run `tradeoff run` first)");
-    return read_mdp_json(json.string());
+    return read_mdp_json(json.string(), memory_cap);
   };
   const TriangularMdp mdp_a = load(dir_a), mdp_b = load(dir_b);
   const FrontFile front_a = read_front_json((fs::path(dir_a) / "pareto.json").string());
   const FrontFile front_b = read_front_json((fs::path(dir_b) / "pareto.json").string());
   const Comparison c = compare_designs(mdp_a, front_a, mdp_b, front_b, bounds);
 
-  const fs::path out(out_dir);
+  const fs::path out(staged.path());
   write_file_atomically((out / "compare.md").string(), comparison_markdown(c));
   {
     AtomicFile csv((out / "compare.csv").string());
@@ -89,7 +96,8 @@ int run_compare(const std::vector<std::string>& args) {
       }
     }
   }
-  std::cout << "wrote " << (out / "compare.md").string() << "\n";
+  staged.commit();
+  std::cout << "wrote " << (fs::path(out_dir) / "compare.md").string() << "\n";
   return kOk;
 }
 

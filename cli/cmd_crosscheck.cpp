@@ -14,6 +14,7 @@
 #include "abstraction/mdp_json.h"
 #include "cli/command.h"
 #include "cli/options.h"
+#include "cli/pipeline.h"
 #include "common/atomic_file.h"
 #include "common/input_error.h"
 #include "driver/crosscheck.h"
@@ -165,7 +166,7 @@ int run_crosscheck(const std::vector<std::string>& args) {
   if (!fs::exists(json, ec)) {
     throw InputError(json, 0, "", "no mdp.json in this directory (run 'tradeoff abstract' first)");
   }
-  TriangularMdp mdp = read_mdp_json(json);
+  TriangularMdp mdp = read_mdp_json(json, memory_cap_bytes(0));  // the default cap
 
   std::ostringstream report;
   report << fmt::format("crosscheck of {} ({} states, {} state-action pairs)\n\n", json,

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fmt/format.h>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "abstraction/mdp_json.h"
@@ -13,6 +14,7 @@
 #include "cli/options.h"
 #include "cli/pipeline.h"
 #include "common/input_error.h"
+#include "common/staged_directory.h"
 #include "exporters/explicit_reader.h"
 #include "exporters/export_all.h"
 
@@ -60,16 +62,19 @@ int run_export(const std::vector<std::string>& args) {
   const std::vector<std::string> objective_names = split_list(objectives);
   bool duration = exporters::has_duration_objective(objective_names);
   std::error_code ec;
+  std::optional<StagedDirectory> staged;  // OUT2, locked, written whole (docs/reliability.md)
   if (ends_with(input, ".yaml") || ends_with(input, ".yml")) {
     const Scenario sc = load_scenario(input);
     check_abstraction_memory(sc, ab);
-    prepare_output_directory(out_dir, sc, ab.force);
+    staged.emplace(out_dir);
+    check_output_reuse(out_dir, sc, ab.force);
+    write_scenario_stamp(staged->path(), sc);
     BuildStats stats;
     mdp = abstract_scenario(sc, ab, &stats);
     if (!vm.count("objectives")) duration = exporters::scenario_has_duration_objective(sc);
   } else if (ends_with(input, ".tra")) {
+    staged.emplace(out_dir);
     mdp = exporters::read_explicit_model(input);
-    ensure_output_directory(out_dir);
   } else {
     std::string json = input;
     if (fs::is_directory(input, ec)) json = (fs::path(input) / "mdp.json").string();
@@ -78,15 +83,16 @@ int run_export(const std::vector<std::string>& args) {
                                         ? "no mdp.json in this directory (run 'tradeoff abstract' first)"
                                         : "no such file: expected a scenario (.yaml), an output directory, "
                                           "an mdp.json or a .tra file");
-    mdp = read_mdp_json(json);
-    ensure_output_directory(out_dir);
+    staged.emplace(out_dir);
+    mdp = read_mdp_json(json, ab.max_memory_bytes());
   }
 
   exporters::ExportOptions options;
   options.properties.duration_objective = duration;
   options.dot.force = ab.force;
-  const exporters::ExportResult r = exporters::export_all(mdp, out_dir, selected, options);
-  for (const std::string& f : r.files) std::cout << "wrote " << f << "\n";
+  const exporters::ExportResult r = exporters::export_all(mdp, staged->path(), selected, options);
+  staged->commit();
+  for (const std::string& f : r.files) std::cout << "wrote " << staged->final_path_of(f) << "\n";
   for (const std::string& n : r.notes) std::cout << "note: " << n << "\n";
   return kOk;
 }

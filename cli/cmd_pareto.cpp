@@ -1,6 +1,6 @@
 // `tradeoff pareto OUT | SCENARIO.yaml -o OUT | MODEL.tra`: the exact Pareto front of the MDP
 // with the embedded solver. Prints the paper's table (sigma_on row, every vertex, energy saved)
-// and writes OUT/pareto.csv and OUT/pareto.json (docs/solver.md).
+// and writes OUT/pareto.csv and OUT/pareto.json (docs/solver.md), staged and moved in together.
 #include <filesystem>
 #include <fmt/format.h>
 #include <iostream>
@@ -13,6 +13,7 @@
 #include "cli/pipeline.h"
 #include "common/atomic_file.h"
 #include "common/input_error.h"
+#include "common/staged_directory.h"
 #include "driver/prism_cli_options.h"
 #include "driver/prism_pareto_files.h"
 #include "exporters/explicit_reader.h"
@@ -71,11 +72,14 @@ int run_pareto(const std::vector<std::string>& args) {
   if (!scenario_path.empty()) scenario = load_scenario(scenario_path);
   TriangularMdp mdp;
   std::error_code ec;
+  // OUT is locked, its inputs read and its new files staged, then moved in together.
+  std::optional<StagedDirectory> staged;
   if (fs::is_directory(input, ec)) {
     if (out_dir.empty()) out_dir = input;
+    staged.emplace(out_dir);
     const fs::path json = fs::path(input) / "mdp.json";
     if (fs::exists(json, ec)) {
-      mdp = read_mdp_json(json.string());
+      mdp = read_mdp_json(json.string(), ab.max_memory_bytes());
     } else if (fs::exists(fs::path(input) / "model.tra", ec)) {
       mdp = exporters::read_explicit_model(input);
     } else {
@@ -85,22 +89,27 @@ int run_pareto(const std::vector<std::string>& args) {
     if (out_dir.empty()) throw InputError("command line", 0, "-o", "a scenario needs -o OUT for the results");
     scenario = load_scenario(input);
     check_abstraction_memory(*scenario, ab);
-    prepare_output_directory(out_dir, *scenario, ab.force);
+    staged.emplace(out_dir);
+    check_output_reuse(out_dir, *scenario, ab.force);
+    write_scenario_stamp(staged->path(), *scenario);
     BuildStats stats;
     mdp = abstract_scenario(*scenario, ab, &stats);
-    write_mdp_json(mdp, (fs::path(out_dir) / "mdp.json").string());
+    write_mdp_json(mdp, (fs::path(staged->path()) / "mdp.json").string());
     print_abstraction_summary(std::cout, *scenario, mdp, stats);
   } else if (has_extension(input, {".tra"})) {
     if (out_dir.empty()) out_dir = fs::path(input).parent_path().string();
+    if (out_dir.empty()) out_dir = ".";
+    staged.emplace(out_dir);
     mdp = exporters::read_explicit_model(input);
   } else if (has_extension(input, {".json"})) {
     if (out_dir.empty()) out_dir = fs::path(input).parent_path().string();
-    mdp = read_mdp_json(input);
+    if (out_dir.empty()) out_dir = ".";
+    staged.emplace(out_dir);
+    mdp = read_mdp_json(input, ab.max_memory_bytes());
   } else {
     throw InputError(input, 0, "", "expected an output directory, a scenario (.yaml), mdp.json or a .tra file");
   }
-  if (out_dir.empty()) out_dir = ".";
-  ensure_output_directory(out_dir);
+  const fs::path staging(staged->path());
 
   std::vector<Objective> objectives;
   if (!objectives_text.empty())
@@ -114,12 +123,13 @@ int run_pareto(const std::vector<std::string>& args) {
     PrismParetoResult games = prism_games_pareto(mdp, objectives, prism, out_dir, 0.0);
     sort_vertices(games);
     std::cout << prism_pareto_table(games);
-    AtomicFile csv((fs::path(out_dir) / "pareto.csv").string());
+    AtomicFile csv((staging / "pareto.csv").string());
     write_prism_pareto_csv(games, csv.stream());
-    AtomicFile json((fs::path(out_dir) / "pareto.json").string());
+    AtomicFile json((staging / "pareto.json").string());
     write_prism_pareto_json(games, json.stream());
     csv.commit();
     json.commit();
+    staged->commit();
     std::cout << "wrote " << (fs::path(out_dir) / "pareto.csv").string() << " and pareto.json (log: "
               << games.log_path << ")\n";
     return kOk;
@@ -135,13 +145,14 @@ int run_pareto(const std::vector<std::string>& args) {
                            report.front.stats.time_s, report.front.stats.oracle_calls,
                            report.front.stats.hull_rounds, mdp.state_count());
   {
-    AtomicFile csv((fs::path(out_dir) / "pareto.csv").string());
+    AtomicFile csv((staging / "pareto.csv").string());
     write_pareto_csv(report, csv.stream());
-    AtomicFile json((fs::path(out_dir) / "pareto.json").string());
+    AtomicFile json((staging / "pareto.json").string());
     write_pareto_json(report, mdp, json.stream());
     csv.commit();
     json.commit();
   }
+  staged->commit();
   std::cout << "wrote " << (fs::path(out_dir) / "pareto.csv").string() << " and "
             << (fs::path(out_dir) / "pareto.json").string() << "\n";
   return kOk;

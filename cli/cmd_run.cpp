@@ -81,10 +81,18 @@ int run_run(const std::vector<std::string>& args) {
   const auto start = std::chrono::steady_clock::now();
   const Scenario sc = load_scenario(scenario_path);
   check_abstraction_memory(sc, ab);
-  prepare_output_directory(out_dir, sc, ab.force, /*stamp=*/false);
+  const SimulationSetup setup(sc);
+  MonteCarloOptions mc;
+  mc.runs = runs;
+  mc.seed = ab.seed_set ? ab.seed : sc.seed;
+  mc.threads = resolve_threads(ab.threads);
+  mc.show_progress = !ab.quiet;
+  mc.max_memory_bytes = ab.max_memory_bytes();
+  check_validation_memory(sc, setup, mc);  // refused now, not after the abstraction
   // Everything is written into a staging folder and moved into OUT at the end: an interrupted
   // run leaves OUT as the previous run left it, not half old and half new.
   StagedDirectory staged(out_dir);
+  check_output_reuse(out_dir, sc, ab.force);
   const fs::path out(staged.path());
   write_scenario_stamp(staged.path(), sc);
   write_file_atomically((out / "scenario.yaml").string(), read_bytes(scenario_path));
@@ -120,12 +128,6 @@ int run_run(const std::vector<std::string>& args) {
 
   // 3. Closed-loop validation of each schedule.
   const auto t2 = std::chrono::steady_clock::now();
-  const SimulationSetup setup(sc);
-  MonteCarloOptions mc;
-  mc.runs = runs;
-  mc.seed = ab.seed_set ? ab.seed : sc.seed;
-  mc.threads = resolve_threads(ab.threads);
-  mc.show_progress = !ab.quiet;
   std::vector<ValidationResult> results;
   for (const DesignPoint& p : design.points) {
     ValidationResult r = run_monte_carlo(sc, setup, p.schedule, p.values, mc);

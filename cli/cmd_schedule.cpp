@@ -14,6 +14,7 @@
 #include "abstraction/scenario_loader.h"
 #include "cli/command.h"
 #include "cli/options.h"
+#include "cli/pipeline.h"
 #include "common/atomic_file.h"
 #include "common/input_error.h"
 #include "driver/prism_cli_options.h"
@@ -145,7 +146,7 @@ int run_schedule(const std::vector<std::string>& args) {
   std::error_code ec;
   if (!fs::exists(json, ec))
     throw InputError(json.string(), 0, "", "not found (run `tradeoff abstract` or `tradeoff pareto` first)");
-  const TriangularMdp mdp = read_mdp_json(json.string());
+  const TriangularMdp mdp = read_mdp_json(json.string(), memory_cap_bytes(0));  // the default cap
   if (!mdp.is_triangular())
     throw InputError(json.string(), 0, "waypoints", "schedules need a triangular MDP");
 

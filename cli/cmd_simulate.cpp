@@ -1,7 +1,8 @@
 // `tradeoff simulate OUT --schedule FILE [--schedule FILE ...] [--runs R] [--seed S]`: the
 // closed-loop Monte-Carlo validation of schedules (schedule.csv files) on the continuous system
 // of OUT's scenario, beside the values the MDP (OUT/mdp.json) predicts. Writes
-// OUT/validation.json, OUT/validation.csv and OUT/trajectories/<name>.dat; prints the table.
+// OUT/validation.json, OUT/validation.csv and OUT/trajectories/<name>.dat (staged, moved in
+// together); prints the table.
 #include <filesystem>
 #include <fmt/format.h>
 #include <iostream>
@@ -11,7 +12,9 @@
 #include "abstraction/simulation_setup.h"
 #include "cli/command.h"
 #include "cli/options.h"
+#include "cli/pipeline.h"
 #include "common/input_error.h"
+#include "common/staged_directory.h"
 #include "solver/schedule.h"
 #include "validation/monte_carlo.h"
 #include "validation/validation_files.h"
@@ -27,6 +30,7 @@ int run_simulate(const std::vector<std::string>& args) {
   std::vector<std::string> schedule_files;
   std::uint64_t runs = 10000, seed = 0;
   unsigned threads = 0;
+  double max_memory_mb = 0;
   bool quiet = false;
   opts.add_options()
       ("out", po::value(&out_dir)->required(), "output directory OUT holding mdp.json")
@@ -35,6 +39,8 @@ int run_simulate(const std::vector<std::string>& args) {
       ("seed", po::value(&seed), "random seed (default: the scenario's)")
       ("scenario", po::value(&scenario_path), "scenario YAML (default: OUT/scenario.yaml)")
       ("threads,j", po::value(&threads)->default_value(0), "worker threads (0 = every core)")
+      ("max-memory", po::value(&max_memory_mb)->default_value(0),
+       "refuse to allocate more than this many MiB (0 = half of physical memory)")
       ("quiet,q", po::bool_switch(&quiet), "no progress display on stderr");
   po::positional_options_description pos;
   pos.add("out", 1);
@@ -42,14 +48,17 @@ int run_simulate(const std::vector<std::string>& args) {
   if (!parse_options("simulate", "OUT --schedule FILE [--schedule FILE ...] [options]", opts, pos, args, vm))
     return kOk;
   if (runs == 0) throw InputError("command line", 0, "--runs", "expected at least one run");
+  const std::size_t memory_cap = memory_cap_bytes(max_memory_mb);
   if (scenario_path.empty()) scenario_path = (fs::path(out_dir) / "scenario.yaml").string();
   std::error_code ec;
   if (!fs::exists(scenario_path, ec))
     throw InputError(scenario_path, 0, "", "scenario not found (give --scenario FILE)");
-  const Scenario sc = load_scenario(scenario_path);
   const fs::path json = fs::path(out_dir) / "mdp.json";
   if (!fs::exists(json, ec)) throw InputError(json.string(), 0, "", "not found (run `tradeoff abstract` first)");
-  const TriangularMdp mdp = read_mdp_json(json.string());
+  // OUT is locked, read and its new files staged, then moved in together (docs/reliability.md).
+  StagedDirectory staged(out_dir);
+  const Scenario sc = load_scenario(scenario_path);
+  const TriangularMdp mdp = read_mdp_json(json.string(), memory_cap);
   if (!mdp.provenance().scenario_hash.empty() && mdp.provenance().scenario_hash != sc.source_hash)
     throw InputError(scenario_path, 0, "", "is not the scenario OUT/mdp.json was built from (hash " +
                                                mdp.provenance().scenario_hash + ")");
@@ -60,7 +69,9 @@ int run_simulate(const std::vector<std::string>& args) {
   mc.seed = vm.count("seed") ? seed : sc.seed;
   mc.threads = resolve_threads(threads);
   mc.show_progress = !quiet;
+  mc.max_memory_bytes = memory_cap;
   std::vector<ValidationResult> results;
+  check_validation_memory(sc, setup, mc);  // before any run is allocated
   for (const std::string& file : schedule_files) {
     const Schedule schedule = read_schedule_csv(file);
     if (schedule.waypoints() != mdp.waypoints())
@@ -71,7 +82,8 @@ int run_simulate(const std::vector<std::string>& args) {
     r.schedule_file = file;
     results.push_back(std::move(r));
   }
-  write_validation_outputs(results, sc, out_dir);
+  write_validation_outputs(results, sc, staged.path());
+  staged.commit();
   std::cout << validation_table(results);
   std::size_t outside = 0;
   for (const ValidationResult& r : results) outside += r.outside_interval().size();

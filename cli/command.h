@@ -16,6 +16,8 @@ enum ExitCode : int {
   kInputError = 2,    // bad scenario, file, or command line
   kExternalError = 3, // PRISM missing, crashed or timed out
   kInternalError = 4, // a bug: please report
+  kEnvironmentError = 5,  // the system refused: no space or inodes, permission, no such directory, limits
+  kOutputBusy = 6,        // another tradeoff process is writing the output directory
 };
 
 struct Command {

@@ -3,7 +3,9 @@
 #include <csignal>
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <iostream>
+#include <new>
 #include <unistd.h>
 
 #include <algorithm>
@@ -47,7 +49,8 @@ void print_usage() {
     std::cout << "  " << name << c.summary << "\n";
   }
   std::cout << "\nexit codes: 0 ok, 1 a check failed, 2 bad input or usage, 3 external program "
-               "failed (PRISM), 4 internal error\n";
+               "failed (PRISM), 4 internal error,\n            5 the system refused (no space or inodes, "
+               "permission, no such directory, a limit), 6 output directory busy\n";
 }
 
 }  // namespace
@@ -80,6 +83,20 @@ int main(int argc, char** argv) {
   } catch (const tradeoff::ExternalError& e) {
     std::cerr << "tradeoff: error: " << e.what() << "\n";
     return kExternalError;
+  } catch (const tradeoff::OutputBusyError& e) {
+    std::cerr << "tradeoff: error: " << e.what() << "\n";
+    return kOutputBusy;
+  } catch (const tradeoff::EnvironmentError& e) {
+    std::cerr << "tradeoff: error: " << e.what() << "\n";
+    return kEnvironmentError;
+  } catch (const std::filesystem::filesystem_error& e) {  // the system refused a file operation
+    std::cerr << "tradeoff: error: " << e.path1().string() << ": " << e.code().message() << " (" << e.what()
+              << ")\n";
+    return kEnvironmentError;
+  } catch (const std::bad_alloc&) {  // above the memory the system grants (a limit below --max-memory)
+    std::cerr << "tradeoff: error: out of memory: the system refused an allocation; expected a lower "
+                 "--max-memory, fewer --particles or --threads, or more memory\n";
+    return kEnvironmentError;
   } catch (const std::exception& e) {
     std::cerr << "tradeoff: internal error: " << e.what() << "\n";
     return kInternalError;

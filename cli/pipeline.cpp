@@ -28,17 +28,21 @@ void write_scenario_stamp(const std::string& dir, const Scenario& sc) {
   write_file_atomically((std::filesystem::path(dir) / "scenario.hash").string(), sc.source_hash + "\n");
 }
 
-void prepare_output_directory(const std::string& out_dir, const Scenario& sc, bool force, bool stamp) {
+void check_output_reuse(const std::string& out_dir, const Scenario& sc, bool force) {
   namespace fs = std::filesystem;
-  ensure_output_directory(out_dir);
   std::ifstream in(fs::path(out_dir) / "scenario.hash");
   std::string previous;
   if (in && std::getline(in, previous) && !previous.empty() && previous != sc.source_hash && !force)
     throw InputError(out_dir, 0, "-o",
                      "this output directory holds results of another scenario (hash " + previous +
                          "); expected a fresh directory, or --force to overwrite");
-  if (stamp) write_scenario_stamp(out_dir, sc);
 }
+
+std::size_t memory_cap_bytes(double max_memory_mb) {
+  return max_memory_mb > 0 ? static_cast<std::size_t>(max_memory_mb * 1024.0 * 1024.0) : default_memory_cap_bytes();
+}
+
+std::size_t AbstractionOptions::max_memory_bytes() const { return memory_cap_bytes(max_memory_mb); }
 
 namespace {
 BuildOptions build_options(const AbstractionOptions& ab) {

@@ -21,19 +21,23 @@ struct AbstractionOptions {
   double max_memory_mb = 0;     // 0: half of physical memory
   bool force = false;
   bool quiet = false;
+  std::size_t max_memory_bytes() const;  // the cap in bytes (the default resolved)
 };
+
+// --max-memory MiB in bytes; 0 gives the default, half of physical memory.
+std::size_t memory_cap_bytes(double max_memory_mb);
 
 void add_abstraction_options(po::options_description& opts, AbstractionOptions& ab);
 
-// Creates OUT if needed. An existing OUT made from a different scenario (by its hash, kept in
-// OUT/scenario.hash) is refused unless `force`; then records this scenario's hash there, unless
-// `stamp` is false (`run` stamps its staging folder instead, see write_scenario_stamp).
-void prepare_output_directory(const std::string& out_dir, const Scenario& sc, bool force, bool stamp = true);
+// An existing OUT made from a different scenario (by its hash, kept in OUT/scenario.hash) is
+// refused (InputError) unless `force`. Call it with OUT locked (a StagedDirectory of OUT alive);
+// the command then stamps its staging folder with write_scenario_stamp.
+void check_output_reuse(const std::string& out_dir, const Scenario& sc, bool force);
 void write_scenario_stamp(const std::string& dir, const Scenario& sc);
 
 TriangularMdp abstract_scenario(const Scenario& sc, const AbstractionOptions& ab, BuildStats* stats);
 // Refuses (InputError) what abstract_scenario would refuse for memory; call it before
-// prepare_output_directory so that a refused run leaves no file behind.
+// creating the output directory so that a refused run leaves no file behind.
 void check_abstraction_memory(const Scenario& sc, const AbstractionOptions& ab);
 
 // Every model format of exporters/ into OUT (model.prism, model.props, games, explicit, dot).

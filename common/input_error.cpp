@@ -1,5 +1,6 @@
 #include "common/input_error.h"
 
+#include <cstring>
 #include <sstream>
 
 namespace tradeoff {
@@ -28,5 +29,10 @@ InputError::InputError(std::string file, int line, std::string field, std::strin
 ExternalError::ExternalError(std::string message, std::string log_path)
     : std::runtime_error(log_path.empty() ? message : message + " (log: " + log_path + ")"),
       log_path_(std::move(log_path)) {}
+
+EnvironmentError::EnvironmentError(std::string path, const std::string& what, int error_number)
+    : std::runtime_error(path + ": " + what + (error_number != 0 ? std::string(": ") + std::strerror(error_number) : "")),
+      path_(std::move(path)),
+      error_number_(error_number) {}
 
 }  // namespace tradeoff

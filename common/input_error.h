@@ -1,6 +1,7 @@
 // InputError: the one exception type for bad user input (scenario, CLI, imported files,
 // PRISM output). It carries where the problem is (file, line, field) so `main` can print a
-// message a user can act on; library code throws it, only `main` catches it.
+// message a user can act on; library code throws it, only `main` catches it. Beside it the
+// failures of the outside world: ExternalError (PRISM), EnvironmentError (the system refused).
 #pragma once
 
 #include <stdexcept>
@@ -34,6 +35,29 @@ class ExternalError : public std::runtime_error {
 
  private:
   std::string log_path_;
+};
+
+// The system refused what the tool asked of it: a directory that cannot be created, a file that
+// cannot be written (no space, no inodes, permission, read-only file system, file size limit), a
+// thread that cannot be started. Not the user's input and not a bug: `main` exits with 5. The
+// message names the path (or the resource) and the system's reason, strerror(errno).
+class EnvironmentError : public std::runtime_error {
+ public:
+  // "PATH: WHAT: REASON"; `error_number` is an errno value (0: no reason known).
+  EnvironmentError(std::string path, const std::string& what, int error_number);
+  const std::string& path() const { return path_; }
+  int error_number() const { return error_number_; }
+
+ private:
+  std::string path_;
+  int error_number_;
+};
+
+// Another process is writing the output directory this command would write (its lock is held):
+// refused before anything is touched, `main` exits with 6.
+class OutputBusyError : public std::runtime_error {
+ public:
+  explicit OutputBusyError(const std::string& message) : std::runtime_error(message) {}
 };
 
 }  // namespace tradeoff

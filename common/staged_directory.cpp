@@ -4,14 +4,18 @@
 #include <fcntl.h>
 #include <pthread.h>
 #include <signal.h>
+#include <sys/file.h>
+#include <sys/stat.h>
 #include <sys/syscall.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <filesystem>
 #include <stdexcept>
 #include <system_error>
 #include <vector>
 
+#include "common/input_error.h"
 #include "common/signal_safe_paths.h"
 
 namespace tradeoff {
@@ -87,14 +91,89 @@ class SignalHold {
   sigset_t previous_;
 };
 
+// The pid at the end of NAME.tmp.PID or .partial-PID, or 0.
+pid_t trailing_pid(const std::string& name, const std::string& marker) {
+  const std::size_t at = name.rfind(marker);
+  if (at == std::string::npos) return 0;
+  const std::string digits = name.substr(at + marker.size());
+  if (digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) return 0;
+  return static_cast<pid_t>(std::stol(digits));
+}
+
+bool process_is_gone(pid_t pid) { return pid > 0 && ::kill(pid, 0) != 0 && errno == ESRCH; }
+
+// Under the lock: no live process writes `dir` through a StagedDirectory, so every staging
+// folder is a dead process's (or one of an earlier process with our pid); temporaries are
+// removed only when their process is gone (`schedule -o FILE` writes one without the lock).
+void remove_leftovers(const std::string& dir) {
+  std::error_code ec;
+  std::vector<fs::path> stale;
+  for (fs::recursive_directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.rfind(".partial-", 0) == 0 && trailing_pid(name, ".partial-") != 0) {
+      stale.push_back(it->path());
+      it.disable_recursion_pending();
+    } else if (trailing_pid(name, ".tmp.") != 0 && process_is_gone(trailing_pid(name, ".tmp."))) {
+      stale.push_back(it->path());
+    }
+  }
+  for (const fs::path& p : stale) fs::remove_all(p, ec);
+}
+
+// The staging folders in `dir` now (named in the refusal: they tell whose lock it is).
+std::string staging_folders(const std::string& dir) {
+  std::string names;
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.rfind(".partial-", 0) == 0) names += (names.empty() ? "" : ", ") + name;
+  }
+  return names;
+}
+
+// Opens and locks `dir` (flock on the directory); -1 if another process holds the lock.
+int lock_directory(const std::string& dir) {
+  for (int attempt = 0; attempt < 8; ++attempt) {
+    const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (fd < 0) throw EnvironmentError(dir, "cannot open the output directory", errno);
+    if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+      const int err = errno;
+      ::close(fd);
+      if (err == EWOULDBLOCK) return -1;
+      throw EnvironmentError(dir, "cannot lock the output directory", err);
+    }
+    // The directory may have been replaced between open() and flock(): then lock the new one.
+    struct stat held {}, now {};
+    if (::fstat(fd, &held) == 0 && ::stat(dir.c_str(), &now) == 0 && held.st_dev == now.st_dev &&
+        held.st_ino == now.st_ino)
+      return fd;
+    ::close(fd);
+  }
+  throw EnvironmentError(dir, "cannot lock the output directory: it keeps being replaced", 0);
+}
+
 }  // namespace
 
 StagedDirectory::StagedDirectory(const std::string& final_dir) : final_(final_dir) {
-  staging_ = (fs::path(final_dir) / (".partial-" + std::to_string(::getpid()))).string();
   std::error_code ec;
-  fs::remove_all(staging_, ec);  // a leftover of an earlier process with this pid
-  if (!fs::create_directory(staging_, ec) || ec)
-    throw std::runtime_error("cannot create the staging folder " + staging_ + ": " + ec.message());
+  if (fs::exists(final_dir, ec) && !fs::is_directory(final_dir, ec))
+    throw EnvironmentError(final_dir, "cannot use this as the output directory", ENOTDIR);
+  fs::create_directories(final_dir, ec);
+  if (ec) throw EnvironmentError(final_dir, "cannot create the output directory", ec.value());
+  lock_fd_ = lock_directory(final_dir);
+  if (lock_fd_ < 0) {
+    const std::string folders = staging_folders(final_dir);
+    throw OutputBusyError(final_dir + ": another tradeoff process is writing this output directory" +
+                          (folders.empty() ? "" : " (staging folder " + folders + ")") +
+                          "; expected it to finish first, or another -o");
+  }
+  remove_leftovers(final_dir);
+  staging_ = (fs::path(final_dir) / (".partial-" + std::to_string(::getpid()))).string();
+  if (::mkdir(staging_.c_str(), 0777) != 0) {
+    const int err = errno;
+    ::close(lock_fd_);
+    throw EnvironmentError(staging_, "cannot create the staging folder", err);
+  }
   slot_ = g_staging.add(staging_);
 }
 
@@ -104,23 +183,32 @@ StagedDirectory::~StagedDirectory() {
     fs::remove_all(staging_, ec);
   }
   g_staging.remove(slot_);
+  if (lock_fd_ >= 0) ::close(lock_fd_);
+}
+
+std::string StagedDirectory::final_path_of(const std::string& staged_file) const {
+  return (fs::path(final_) / fs::path(staged_file).lexically_relative(staging_)).string();
 }
 
 void StagedDirectory::commit() {
   const SignalHold hold;
   std::vector<fs::path> files;
-  for (const auto& e : fs::recursive_directory_iterator(staging_))
-    if (!e.is_directory()) files.push_back(fs::relative(e.path(), staging_));
+  std::error_code ec;
+  for (fs::recursive_directory_iterator it(staging_, ec), end; !ec && it != end; it.increment(ec))
+    if (!it->is_directory()) files.push_back(fs::relative(it->path(), staging_));
+  if (ec) throw EnvironmentError(staging_, "cannot list the staging folder", ec.value());
   for (const fs::path& rel : files) {
     const fs::path to = fs::path(final_) / rel;
-    if (rel.has_parent_path()) fs::create_directories(to.parent_path());
-    std::error_code ec;
+    if (rel.has_parent_path()) {
+      fs::create_directories(to.parent_path(), ec);
+      if (ec) throw EnvironmentError(to.parent_path().string(), "cannot create the output folder", ec.value());
+    }
     fs::rename(fs::path(staging_) / rel, to, ec);
-    if (ec) throw std::runtime_error("cannot move " + (fs::path(staging_) / rel).string() + " to " + to.string() +
-                                     ": " + ec.message());
+    if (ec)
+      throw EnvironmentError(to.string(), "cannot move " + (fs::path(staging_) / rel).string() + " onto this file",
+                             ec.value());
   }
   committed_ = true;
-  std::error_code ec;
   fs::remove_all(staging_, ec);
   g_staging.remove(slot_);
   slot_ = -1;

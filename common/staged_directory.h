@@ -1,29 +1,40 @@
-// StagedDirectory: a command that writes many files over minutes (`tradeoff run`) writes them
-// into a hidden staging folder inside the output directory and moves them all in at the end.
+// StagedDirectory: every command that writes an output directory (`abstract`, `export`,
+// `pareto`, `simulate`, `run`, `compare`) writes its files into a hidden staging folder inside
+// it and moves them all in at the end, holding a lock on the directory meanwhile.
 #pragma once
 
 #include <string>
 
 namespace tradeoff {
 
+// Constructed, it creates the output directory if missing, takes an exclusive lock on it
+// (flock on the directory itself, released when the object dies or the process does, also by
+// SIGKILL) or throws OutputBusyError if another process holds it, removes what dead processes
+// left (every other `.partial-*` staging folder: only a lock holder makes one; `NAME.tmp.PID`
+// temporaries of processes that no longer exist), and creates its own staging folder.
 // Interrupted (SIGINT/SIGTERM, an exception) before commit(), the output directory keeps every
 // previous file byte for byte and the staging folder disappears; commit() moves the staged files
 // over their final names (one rename each, with SIGINT/SIGTERM held back meanwhile), so a
-// reader sees either the previous outputs or the new ones, never a mix of two runs.
+// reader sees either the previous outputs or the new ones, never a mix of two runs. Files the
+// command does not write stay as they were. Failures of the system throw EnvironmentError.
 class StagedDirectory {
  public:
-  // `final_dir` must exist; the staging folder is `final_dir/.partial-<pid>`.
+  // The staging folder is `final_dir/.partial-<pid>`.
   explicit StagedDirectory(const std::string& final_dir);
-  ~StagedDirectory();  // removes the staging folder unless commit() succeeded
+  ~StagedDirectory();  // removes the staging folder unless commit() succeeded; releases the lock
   StagedDirectory(const StagedDirectory&) = delete;
   StagedDirectory& operator=(const StagedDirectory&) = delete;
 
   const std::string& path() const { return staging_; }  // where to write
-  void commit();  // throws std::runtime_error if a file cannot be moved
+  const std::string& final_path() const { return final_; }
+  // The path a file staged at `staged_file` (below path()) will have after commit().
+  std::string final_path_of(const std::string& staged_file) const;
+  void commit();  // throws EnvironmentError if a file cannot be moved
 
  private:
   std::string final_;
   std::string staging_;
+  int lock_fd_ = -1;
   bool committed_ = false;
   int slot_ = -1;  // this folder's entry in the table the signal handler reads
 };

@@ -63,7 +63,7 @@ ExportResult export_all(const TriangularMdp& mdp, const std::string& out_dir,
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::create_directories(out_dir, ec);
-  if (ec) throw InputError(out_dir, 0, "-o", "cannot create the output directory: " + ec.message());
+  if (ec) throw EnvironmentError(out_dir, "cannot create the output directory", ec.value());
   const std::string problem = mdp.check();
   if (!problem.empty()) throw InputError(out_dir, 0, "", "refusing to export an inconsistent MDP: " + problem);
 

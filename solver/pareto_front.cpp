@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "common/worker_threads.h"
 #include "solver/compiled_mdp.h"
 #include "solver/convex_hull.h"
 #include "solver/evaluator.h"
@@ -302,12 +303,12 @@ class FrontBuilder {
       if (threads == 1 || batch.size() == 1) {
         for (std::size_t b = 0; b < batch.size(); ++b) work(b);
       } else {
-        std::vector<std::thread> pool;
-        for (unsigned t = 0; t < threads; ++t)
-          pool.emplace_back([&, t]() {
-            for (std::size_t b = t; b < batch.size(); b += threads) work(b);
-          });
-        for (auto& th : pool) th.join();
+        run_worker_threads(
+            threads,
+            [&](unsigned t) {
+              for (std::size_t b = t; b < batch.size(); b += threads) work(b);
+            },
+            [] {});
       }
       stats_.oracle_calls += batch.size();
       for (FacetQuery* q : batch)

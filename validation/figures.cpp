@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include "common/atomic_file.h"
+#include "common/worker_threads.h"
 
 extern char** environ;
 
@@ -219,10 +220,8 @@ FigureSet make_run_figures(const Scenario& sc, const ParetoReport& report,
       jobs[k].result = run_gnuplot((fs::path(scripts) / jobs[k].script).string(), jobs[k].vars, fig.string(), part_log(k));
   };
   const unsigned threads = std::max(1u, std::min(2u, std::thread::hardware_concurrency()));
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
+  run_worker_threads(
+      threads, [&](unsigned) { worker(); }, [&] { next = jobs.size(); });
 
   const std::string log = (fig / "gnuplot.log").string();
   std::string joined;

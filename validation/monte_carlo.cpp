@@ -4,11 +4,14 @@
 #include <atomic>
 #include <cmath>
 #include <exception>
+#include <limits>
 #include <mutex>
 #include <thread>
 
 #include "common/input_error.h"
+#include "common/memory.h"
 #include "common/progress.h"
+#include "common/worker_threads.h"
 
 namespace tradeoff {
 
@@ -44,10 +47,39 @@ Interval mean_of(const std::vector<double>& v) {
 
 }  // namespace
 
+std::size_t estimate_validation_memory_bytes(const Scenario& sc, const SimulationSetup& setup,
+                                             const MonteCarloOptions& options) {
+  const double runs = static_cast<double>(options.runs);
+  const double per_run = static_cast<double>(sizeof(RobotOutcome) + 3 * sizeof(double));
+  // The longest run: every law to its timeout (or its nominal duration), plus a boot.
+  double steps = setup.boot_steps;
+  const double timeout_steps = sc.controller.timeout_s / sc.dt_s;
+  for (const NominalLaw& law : setup.chain.laws) steps += std::max<double>(law.delta_steps, timeout_steps) + setup.boot_steps;
+  const double decimation = std::max(1.0, std::round(options.record_interval_s / sc.dt_s));
+  const double recorded = static_cast<double>(std::min<std::uint64_t>(options.recorded_runs, options.runs));
+  const double traces = recorded * (steps / decimation + 2.0) * sizeof(TrajectoryPoint);
+  const double blocks = static_cast<double>(std::max(1u, options.threads)) * (1u << 20);  // 512 robots' lanes
+  const double total = runs * per_run + traces + blocks;
+  return total >= 1.8e19 ? std::numeric_limits<std::size_t>::max() : static_cast<std::size_t>(total);
+}
+
+void check_validation_memory(const Scenario& sc, const SimulationSetup& setup, const MonteCarloOptions& options) {
+  if (options.runs > kMaxValidationRuns)
+    throw InputError("command line", 0, "--runs", "expected at most " + std::to_string(kMaxValidationRuns) + " runs");
+  const std::size_t need = estimate_validation_memory_bytes(sc, setup, options);
+  const std::size_t cap = options.max_memory_bytes > 0 ? options.max_memory_bytes : physical_memory_bytes() / 2;
+  if (need > cap)
+    throw InputError("command line", 0, "--runs",
+                     std::to_string(options.runs) + " closed-loop runs need about " + std::to_string(need >> 20) +
+                         " MiB, above the memory cap of " + std::to_string(cap >> 20) +
+                         " MiB; expected fewer runs or a larger --max-memory");
+}
+
 ValidationResult run_monte_carlo(const Scenario& sc, const SimulationSetup& setup, const Schedule& schedule,
                                  const ObjectiveValues& predicted, const MonteCarloOptions& options) {
   const std::uint64_t R = options.runs;
   if (R == 0) throw std::invalid_argument("run_monte_carlo: zero runs");
+  check_validation_memory(sc, setup, options);
   std::vector<RobotOutcome> outcomes(R);
   ValidationResult res;
   res.runs = R;
@@ -85,11 +117,8 @@ ValidationResult run_monte_carlo(const Scenario& sc, const SimulationSetup& setu
       next = R;
     }
   };
-  std::vector<std::thread> pool;
-  const unsigned threads = std::max(1u, options.threads);
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
+  run_worker_threads(
+      std::max(1u, options.threads), [&](unsigned) { worker(); }, [&] { next = R; });
   if (error) std::rethrow_exception(error);
 
   std::vector<double> e(R), el(R), d(R);

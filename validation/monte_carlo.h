@@ -25,6 +25,7 @@ struct MonteCarloOptions {
   std::size_t recorded_runs = 100;  // trajectories kept for the figures (the first runs)
   double record_interval_s = 0.1;   // trajectory decimation: one point per this much time
   bool show_progress = false;
+  std::size_t max_memory_bytes = 0;  // refuse above this (--max-memory); 0: half of physical memory
 };
 
 struct ValidationResult {
@@ -42,8 +43,15 @@ struct ValidationResult {
   std::vector<Objective> outside_interval() const;
 };
 
+// About the memory run_monte_carlo takes: per run its outcome and three per-run values (R x 72
+// bytes), the kept trajectories (recorded runs x the longest run's points), a block of robots
+// per thread. Throws InputError (field --runs) above options.max_memory_bytes.
+std::size_t estimate_validation_memory_bytes(const Scenario& sc, const SimulationSetup& setup,
+                                             const MonteCarloOptions& options);
+void check_validation_memory(const Scenario& sc, const SimulationSetup& setup, const MonteCarloOptions& options);
+
 // Throws InputError if the schedule does not fit the scenario (waypoint count, an action not
-// offered where the robot is).
+// offered where the robot is), or (before allocating) above the memory cap.
 ValidationResult run_monte_carlo(const Scenario& sc, const SimulationSetup& setup, const Schedule& schedule,
                                  const ObjectiveValues& predicted, const MonteCarloOptions& options);
 

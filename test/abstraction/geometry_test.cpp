@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <utility>
+
 #include "abstraction/collision_map.h"
 
 namespace tradeoff {
@@ -39,6 +41,30 @@ TEST(CollisionMap, AgreesWithTheExactTestEverywhere) {
         bool exact = x < radius || x > 4 - radius || y < radius || y > 3 - radius;
         for (const auto& p : ws.obstacles) exact = exact || signed_distance(p, x, y) < radius;
         ASSERT_EQ(map.collides(x, y), exact) << x << "," << y << " r=" << radius;
+      }
+  }
+}
+
+// The largest workspace the loader accepts (10^6 m^2, here as 10^5 m x 10 m and 10^3 m x 10^3 m):
+// at 2 cm cells the raster would take 2.5 * 10^9 bytes; it is capped at kMaxCells, with coarser
+// cells, and still agrees with the exact test.
+TEST(CollisionMap, HugeWorkspacesKeepTheRasterBoundedAndExact) {
+  for (auto [w, h] : {std::pair{1000.0, 1000.0}, std::pair{100000.0, 10.0}}) {
+    Workspace ws;
+    ws.x_min_m = 0;
+    ws.x_max_m = w;
+    ws.y_min_m = 0;
+    ws.y_max_m = h;
+    ws.obstacles = {{{1, 1}, {2, 1.2}, {1.6, 2.1}}, {{3, 0.5}, {3.5, 0.5}, {3.5, 1}, {3, 1}}};
+    const CollisionMap map(ws, 0.3);
+    EXPECT_LE(map.cell_count(), CollisionMap::kMaxCells) << w << " x " << h;
+    EXPECT_GT(map.cell_count(), CollisionMap::kMaxCells / 2) << "cells coarser than needed";
+    for (int a = -10; a <= 500; ++a)
+      for (int b = -10; b <= 300; b += 3) {
+        const double x = a * 0.01 + 0.0013, y = b * 0.01 + 0.0007;
+        bool exact = x < 0.3 || x > w - 0.3 || y < 0.3 || y > h - 0.3;
+        for (const auto& p : ws.obstacles) exact = exact || signed_distance(p, x, y) < 0.3;
+        ASSERT_EQ(map.collides(x, y), exact) << x << "," << y;
       }
   }
 }

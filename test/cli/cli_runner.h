@@ -1,12 +1,15 @@
 // Runs the built `tradeoff` executable from tests (argument vector, no shell) and captures its
-// exit code, stdout and stderr.
+// exit code, stdout, stderr and peak memory; `child_setup` runs in the child before exec (e.g.
+// to set resource limits).
 #pragma once
 
 #include <fcntl.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -16,6 +19,7 @@ namespace tradeoff::testing {
 struct CliResult {
   int exit_code = -1;
   std::string out, err;
+  long max_rss_kib = 0;  // the child's peak resident memory
 };
 
 inline std::string slurp(const std::string& path) {
@@ -25,7 +29,8 @@ inline std::string slurp(const std::string& path) {
   return ss.str();
 }
 
-inline CliResult run_cli(const std::vector<std::string>& args, const std::string& scratch_dir) {
+inline CliResult run_cli(const std::vector<std::string>& args, const std::string& scratch_dir,
+                         const std::function<void()>& child_setup = {}) {
   const std::string out_path = scratch_dir + "/.stdout", err_path = scratch_dir + "/.stderr";
   const pid_t pid = ::fork();
   if (pid == 0) {
@@ -33,6 +38,7 @@ inline CliResult run_cli(const std::vector<std::string>& args, const std::string
     const int e = ::open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     ::dup2(o, 1);
     ::dup2(e, 2);
+    if (child_setup) child_setup();
     std::vector<char*> argv;
     std::string bin = TRADEOFF_BINARY;
     argv.push_back(bin.data());
@@ -43,8 +49,10 @@ inline CliResult run_cli(const std::vector<std::string>& args, const std::string
     ::_exit(127);
   }
   int status = 0;
-  ::waitpid(pid, &status, 0);
+  struct rusage usage {};
+  ::wait4(pid, &status, 0, &usage);
   CliResult r;
+  r.max_rss_kib = usage.ru_maxrss;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   r.out = slurp(out_path);
   r.err = slurp(err_path);

@@ -7,7 +7,10 @@
 #include <memory>
 #include <vector>
 
+#include <unistd.h>
+
 #include "common/atomic_file.h"
+#include "common/input_error.h"
 #include "test/cli/cli_runner.h"
 #include "test/reliability/scratch_dir.h"
 
@@ -72,6 +75,39 @@ TEST(AtomicFile, ManyOpenAtOnceAllCommit) {
   for (auto& f : files) f->commit();
   EXPECT_EQ(list_tree(dir.path()).size(), 300u);
   EXPECT_EQ(slurp(dir / "g299"), "299");
+}
+
+// A full disk for real: the temporary is made a link to /dev/full, whose every write fails with
+// ENOSPC. The error names the file and the system's reason; the previous file stays.
+TEST(AtomicFile, FullDiskNamesTheFileAndTheSystemsReason) {
+  ScratchDir dir;
+  write_file_atomically(dir / "a.txt", "old");
+  const std::string tmp = dir / ("a.txt.tmp." + std::to_string(::getpid()));
+  ASSERT_EQ(::symlink("/dev/full", tmp.c_str()), 0);
+  try {
+    AtomicFile f(dir / "a.txt");
+    f.stream() << std::string(200000, 'x');  // more than the buffer: written before commit
+    f.commit();
+    ADD_FAILURE() << "commit() succeeded on a full disk";
+  } catch (const EnvironmentError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(dir / "a.txt"), std::string::npos) << what;
+    EXPECT_NE(what.find("No space left on device"), std::string::npos) << what;
+    EXPECT_EQ(e.error_number(), ENOSPC);
+  }
+  EXPECT_EQ(slurp(dir / "a.txt"), "old");
+  EXPECT_EQ(list_tree(dir.path()), (std::set<std::string>{"a.txt"}));
+}
+
+TEST(AtomicFile, MissingDirectoryNamesThePathAndTheReason) {
+  ScratchDir dir;
+  try {
+    AtomicFile f(dir / "missing/a.txt");
+    ADD_FAILURE() << "created a file in a missing directory";
+  } catch (const EnvironmentError& e) {
+    EXPECT_NE(std::string(e.what()).find(dir / "missing/a.txt"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("No such file or directory"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -3,9 +3,14 @@
 // folder (with nested folders) disappears and the output directory is untouched.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <filesystem>
+#include <fstream>
 
 #include "common/atomic_file.h"
+#include "common/input_error.h"
 #include "common/staged_directory.h"
 #include "test/cli/cli_runner.h"
 #include "test/reliability/scratch_dir.h"
@@ -73,6 +78,59 @@ TEST(StagedDirectory, SignalCleanUpRemovesTheWholeStagingTree) {
   EXPECT_FALSE(fs::exists(staged.path()));
   EXPECT_EQ(list_tree(dir.path()), before);
   remove_staged_directories();  // a second call is harmless
+}
+
+// A pid no process has: a child that has exited and been reaped.
+pid_t dead_pid() {
+  const pid_t pid = ::fork();
+  if (pid == 0) ::_exit(0);
+  ::waitpid(pid, nullptr, 0);
+  return pid;
+}
+
+TEST(StagedDirectory, RemovesWhatDeadProcessesLeft) {
+  ScratchDir dir;
+  previous_run(dir);
+  const std::string dead = std::to_string(dead_pid());
+  fs::create_directories(dir / (".partial-" + dead + "/figures"));
+  std::ofstream(dir / (".partial-" + dead + "/figures/x.dat")) << "a killed run's file";
+  std::ofstream(dir / ("figures/a.dat.tmp." + dead)) << "a killed process's temporary";
+  const std::string alive = "report.md.tmp." + std::to_string(::getpid());
+  std::ofstream(dir / alive) << "a live process's temporary";
+  {
+    StagedDirectory staged(dir.path());
+    EXPECT_FALSE(fs::exists(dir / (".partial-" + dead)));
+    EXPECT_FALSE(fs::exists(dir / ("figures/a.dat.tmp." + dead)));
+    EXPECT_TRUE(fs::exists(dir / alive));
+  }
+  EXPECT_EQ(list_tree(dir.path()), (std::set<std::string>{"report.md", "figures", "figures/a.dat", alive}));
+}
+
+TEST(StagedDirectory, ASecondWriterIsRefusedUntilTheFirstIsDone) {
+  ScratchDir dir;
+  {
+    StagedDirectory first(dir.path());
+    // flock belongs to the open file: a second open in this process conflicts like another process.
+    try {
+      StagedDirectory second(dir.path());
+      ADD_FAILURE() << "two writers of one directory";
+    } catch (const OutputBusyError& e) {
+      EXPECT_NE(std::string(e.what()).find(dir.path()), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(fs::path(first.path()).filename().string()), std::string::npos)
+          << e.what();
+    }
+    EXPECT_TRUE(fs::exists(first.path())) << "the refused writer removed the first one's staging folder";
+  }
+  EXPECT_NO_THROW(StagedDirectory again(dir.path()));
+}
+
+TEST(StagedDirectory, CreatesAMissingDirectoryAndRefusesAFile) {
+  ScratchDir dir;
+  { StagedDirectory staged(dir / "a/b"); staged.commit(); }
+  EXPECT_TRUE(fs::is_directory(dir / "a/b"));
+  std::ofstream(dir / "file") << "x";
+  EXPECT_THROW(StagedDirectory(dir / "file"), EnvironmentError);
+  EXPECT_THROW(StagedDirectory(dir / "file/sub"), EnvironmentError);
 }
 
 }  // namespace

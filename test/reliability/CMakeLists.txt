@@ -1,7 +1,10 @@
-# Reliability: the bad-input corpus of test/bad-inputs/ through the built `tradeoff`, and atomic
-# outputs under interruption (SIGINT/SIGTERM) and output-directory reuse.
+# Reliability: the bad-input corpus of test/bad-inputs/ through the built `tradeoff`; atomic
+# outputs under interruption (SIGINT/SIGTERM/SIGKILL), concurrent writers and output-directory
+# reuse; the environment refusing (no space, no inodes, limits); the memory cap.
 tradeoff_test(bad_inputs_test bad_inputs_test.cpp tradeoff_driver yaml-cpp)
 tradeoff_test(atomic_outputs_test atomic_outputs_test.cpp tradeoff_common)
-foreach(t bad_inputs_test atomic_outputs_test)
+tradeoff_test(environment_errors_test environment_errors_test.cpp tradeoff_common)
+tradeoff_test(memory_cap_test memory_cap_test.cpp tradeoff_common)
+foreach(t bad_inputs_test atomic_outputs_test environment_errors_test memory_cap_test)
   add_dependencies(${t} tradeoff)
 endforeach()

@@ -33,9 +33,20 @@ std::map<std::string, std::string> contents(const std::string& dir) {
   return files;
 }
 
-ino_t inode(const std::string& path) {
-  struct stat st {};
-  return ::stat(path.c_str(), &st) == 0 ? st.st_ino : 0;
+std::string staging(const std::string& out, pid_t pid) { return out + "/.partial-" + std::to_string(pid); }
+
+bool wait_for_file(const std::string& path, int patience_ms = 120000) {
+  for (int k = 0; k < patience_ms && !std::filesystem::exists(path); ++k)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  return std::filesystem::exists(path);
+}
+
+// contents(dir) without the entries below `dir/skip` (a dead process's staging folder).
+std::map<std::string, std::string> contents_except(const std::string& dir, const std::string& skip) {
+  std::map<std::string, std::string> files;
+  for (const auto& [name, text] : contents(dir))
+    if (name != skip && name.rfind(skip + "/", 0) != 0) files[name] = text;
+  return files;
 }
 
 // Starts `tradeoff args...` with stdout and stderr to /dev/null; returns its pid.
@@ -79,14 +90,11 @@ TEST_P(Interrupted, LeavesThePreviousOutputsAndNoTemporaries) {
   ASSERT_EQ(run_cli({"abstract", kTiny, "-o", out, "-N", "200", "-q"}, scratch.path()).exit_code, 0);
   const auto before = contents(out);
   ASSERT_TRUE(before.count("mdp.json"));
-  const ino_t stamp = inode(out + "/scenario.hash");
 
-  // A long build into the same directory: interrupted once it has re-stamped the directory,
+  // A long build into the same directory: interrupted once it has stamped its staging folder,
   // that is while it simulates particles, before it writes mdp.json.
   const pid_t pid = spawn({"abstract", kTiny, "-o", out, "-N", "400000", "-j", "1"});
-  for (int k = 0; k < 60000 && inode(out + "/scenario.hash") == stamp; ++k)
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  ASSERT_NE(inode(out + "/scenario.hash"), stamp) << "the run never started";
+  ASSERT_TRUE(wait_for_file(staging(out, pid) + "/scenario.hash")) << "the run never started";
   ASSERT_EQ(::kill(pid, sig), 0);
   EXPECT_EQ(wait_exit(pid), 128 + sig) << "expected the run to die of the signal";
 
@@ -158,6 +166,111 @@ TEST(OutputDirectory, ReusedForTheSameScenarioOnly) {
   EXPECT_NE(slurp(out + "/scenario.hash"), first.at("scenario.hash"));
   for (const std::string& name : list_tree(out))
     EXPECT_EQ(name.find(".tmp."), std::string::npos) << name;
+}
+
+// SIGKILL runs no handler: the staging folder of the killed `run` stays, but OUT's files are the
+// previous run's, and the next command writing OUT removes the dead process's staging folder.
+TEST(KilledRun, LeavesThePreviousRunAndTheNextRunRemovesItsStagingFolder) {
+  ScratchDir scratch;
+  const std::string out = scratch / "out";
+  ASSERT_EQ(run_cli({"run", kTiny, "-o", out, "-N", "100", "-R", "20", "-q", "--no-figures"}, scratch.path())
+                .exit_code,
+            0);
+  const auto before = contents(out);
+
+  const pid_t pid = spawn({"run", kTiny, "-o", out, "-N", "300", "-R", "5000000", "-j", "1", "--no-figures"});
+  ASSERT_TRUE(wait_for_file(staging(out, pid) + "/pareto.json")) << "the run never reached its validation";
+  ASSERT_EQ(::kill(pid, SIGKILL), 0);
+  EXPECT_EQ(wait_exit(pid), 128 + SIGKILL);
+  const std::string left = ".partial-" + std::to_string(pid);
+  ASSERT_TRUE(std::filesystem::exists(out + "/" + left)) << "expected the killed run's staging folder";
+  EXPECT_EQ(contents_except(out, left), before) << "previous outputs changed";
+
+  // The next run (same options as the first: the same files) removes it.
+  const auto again = run_cli({"run", kTiny, "-o", out, "-N", "100", "-R", "20", "-q", "--no-figures"}, scratch.path());
+  EXPECT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(contents(out), before) << "a staging folder or temporary left, or the outputs differ";
+}
+
+// An abstraction of another scenario (--force) killed mid-build: on main it had already stamped
+// OUT with the new scenario's hash; now nothing of it reaches OUT.
+TEST(KilledAbstract, LeavesThePreviousOutputsWhole) {
+  ScratchDir scratch;
+  const std::string out = scratch / "out", other = scratch / "other.yaml";
+  {
+    std::ofstream(other) << slurp(kTiny) << "# another design\n";
+  }
+  ASSERT_EQ(run_cli({"abstract", kTiny, "-o", out, "-N", "200", "-q"}, scratch.path()).exit_code, 0);
+  const auto before = contents(out);
+  const pid_t pid = spawn({"abstract", other, "-o", out, "-N", "400000", "-j", "1", "--force"});
+  ASSERT_TRUE(wait_for_file(staging(out, pid) + "/scenario.hash")) << "the run never started";
+  ASSERT_EQ(::kill(pid, SIGKILL), 0);
+  EXPECT_EQ(wait_exit(pid), 128 + SIGKILL);
+  EXPECT_EQ(contents_except(out, ".partial-" + std::to_string(pid)), before);
+}
+
+// Two processes writing one directory: the second is refused (exit 6) before it touches
+// anything, and the first completes undisturbed.
+TEST(ConcurrentWriters, TheSecondIsRefusedAndTheFirstCompletes) {
+  ScratchDir scratch;
+  const std::string out = scratch / "out";
+  const pid_t first = spawn({"abstract", kTiny, "-o", out, "-N", "8000", "-j", "1"});
+  ASSERT_TRUE(wait_for_file(staging(out, first) + "/scenario.hash")) << "the first never started";
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"abstract", kTiny, "-o", out, "-N", "100", "-q"},
+        std::vector<std::string>{"run", kTiny, "-o", out, "-N", "100", "-R", "5", "-q", "--no-figures"},
+        std::vector<std::string>{"export", kTiny, "-o", out, "-N", "100", "-q"}}) {
+    const auto second = run_cli(args, scratch.path());
+    EXPECT_EQ(second.exit_code, 6) << args[0] << ": " << second.err;
+    EXPECT_NE(second.err.find(out), std::string::npos) << second.err;
+    EXPECT_NE(second.err.find("another tradeoff process"), std::string::npos) << second.err;
+    EXPECT_NE(second.err.find(".partial-" + std::to_string(first)), std::string::npos) << second.err;
+  }
+  EXPECT_EQ(wait_exit(first), 0);
+  // Exactly the first one's outputs: its particle count, no staging folder of the second.
+  EXPECT_NE(slurp(out + "/mdp.json").find("\"particles\": 8000"), std::string::npos);
+  for (const std::string& name : list_tree(out)) {
+    EXPECT_EQ(name.find(".partial-"), std::string::npos) << name;
+    EXPECT_EQ(name.find(".tmp."), std::string::npos) << name;
+  }
+}
+
+// `pareto`, `simulate` and `export` add files to an OUT that holds a run: they are staged and
+// locked like `run` (here: refused while another process holds OUT), and a temporary left by a
+// dead process is removed by the next command that writes OUT.
+TEST(AddingCommands, AreLockedAndRemoveDeadProcessesTemporaries) {
+  ScratchDir scratch;
+  const std::string out = scratch / "out";
+  ASSERT_EQ(run_cli({"run", kTiny, "-o", out, "-N", "100", "-R", "20", "-q", "--no-figures"}, scratch.path())
+                .exit_code,
+            0);
+  // A dead process's pid: a child that has exited and been reaped.
+  const pid_t dead = ::fork();
+  if (dead == 0) ::_exit(0);
+  ::waitpid(dead, nullptr, 0);
+  const std::string stale = out + "/pareto.json.tmp." + std::to_string(dead);
+  std::ofstream(stale) << "half a file";
+  const std::string live = out + "/pareto.json.tmp." + std::to_string(::getpid());  // this test: alive
+  std::ofstream(live) << "still being written";
+  const auto pareto = run_cli({"pareto", out}, scratch.path());
+  EXPECT_EQ(pareto.exit_code, 0) << pareto.err;
+  EXPECT_FALSE(std::filesystem::exists(stale)) << "a dead process's temporary survived";
+  EXPECT_TRUE(std::filesystem::exists(live)) << "a live process's temporary was removed";
+  std::filesystem::remove(live);
+
+  const pid_t holder = spawn({"abstract", kTiny, "-o", out, "-N", "400000", "-j", "1"});
+  ASSERT_TRUE(wait_for_file(staging(out, holder) + "/scenario.hash"));
+  const auto before = contents_except(out, ".partial-" + std::to_string(holder));
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"pareto", out},
+        std::vector<std::string>{"simulate", out, "--schedule", out + "/schedules/sigma_off.csv", "-R", "5", "-q"},
+        std::vector<std::string>{"export", out, "-o", out}}) {
+    const auto r = run_cli(args, scratch.path());
+    EXPECT_EQ(r.exit_code, 6) << args[0] << ": " << r.err;
+  }
+  EXPECT_EQ(contents_except(out, ".partial-" + std::to_string(holder)), before);
+  ::kill(holder, SIGTERM);
+  wait_exit(holder);
 }
 
 }  // namespace
