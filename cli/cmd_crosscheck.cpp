@@ -17,6 +17,7 @@
 #include "cli/pipeline.h"
 #include "common/atomic_file.h"
 #include "common/input_error.h"
+#include "common/staged_directory.h"
 #include "driver/crosscheck.h"
 #include "driver/prism_cli_options.h"
 #include "driver/prism_solver.h"
@@ -166,6 +167,8 @@ int run_crosscheck(const std::vector<std::string>& args) {
   if (!fs::exists(json, ec)) {
     throw InputError(json, 0, "", "no mdp.json in this directory (run 'tradeoff abstract' first)");
   }
+  // OUT is locked while PRISM works in OUT/prism/ (no second writer can clobber its runs).
+  const StagedDirectory lock(out_dir);
   TriangularMdp mdp = read_mdp_json(json, memory_cap_bytes(0));  // the default cap
 
   std::ostringstream report;
