@@ -131,7 +131,10 @@ std::string staging_folders(const std::string& dir) {
   return names;
 }
 
-// Opens and locks `dir` (flock on the directory); -1 if another process holds the lock.
+// Opens and locks `dir` (flock on the directory): the descriptor holding the lock, kBusy if
+// another process holds it, or kNoLocks on a file system without flock (some network file
+// systems: ENOLCK, EINVAL, ENOTSUP), where the command works unlocked as before.
+constexpr int kBusy = -1, kNoLocks = -2;
 int lock_directory(const std::string& dir) {
   for (int attempt = 0; attempt < 8; ++attempt) {
     const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
@@ -139,7 +142,8 @@ int lock_directory(const std::string& dir) {
     if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
       const int err = errno;
       ::close(fd);
-      if (err == EWOULDBLOCK) return -1;
+      if (err == EWOULDBLOCK) return kBusy;
+      if (err == ENOLCK || err == EINVAL || err == ENOTSUP || err == EBADF) return kNoLocks;
       throw EnvironmentError(dir, "cannot lock the output directory", err);
     }
     // The directory may have been replaced between open() and flock(): then lock the new one.
@@ -161,17 +165,18 @@ StagedDirectory::StagedDirectory(const std::string& final_dir) : final_(final_di
   fs::create_directories(final_dir, ec);
   if (ec) throw EnvironmentError(final_dir, "cannot create the output directory", ec.value());
   lock_fd_ = lock_directory(final_dir);
-  if (lock_fd_ < 0) {
+  if (lock_fd_ == kBusy) {
     const std::string folders = staging_folders(final_dir);
     throw OutputBusyError(final_dir + ": another tradeoff process is writing this output directory" +
                           (folders.empty() ? "" : " (staging folder " + folders + ")") +
                           "; expected it to finish first, or another -o");
   }
-  remove_leftovers(final_dir);
+  // Without the lock a live writer's staging folder cannot be told from a dead one's: keep them.
+  if (lock_fd_ >= 0) remove_leftovers(final_dir);
   staging_ = (fs::path(final_dir) / (".partial-" + std::to_string(::getpid()))).string();
   if (::mkdir(staging_.c_str(), 0777) != 0) {
     const int err = errno;
-    ::close(lock_fd_);
+    if (lock_fd_ >= 0) ::close(lock_fd_);
     throw EnvironmentError(staging_, "cannot create the staging folder", err);
   }
   slot_ = g_staging.add(staging_);

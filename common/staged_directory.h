@@ -12,7 +12,8 @@ namespace tradeoff {
 // (flock on the directory itself, released when the object dies or the process does, also by
 // SIGKILL) or throws OutputBusyError if another process holds it, removes what dead processes
 // left (every other `.partial-*` staging folder: only a lock holder makes one; `NAME.tmp.PID`
-// temporaries of processes that no longer exist), and creates its own staging folder.
+// temporaries of processes that no longer exist), and creates its own staging folder. On a file
+// system without flock (some network file systems) it works unlocked and removes nothing.
 // Interrupted (SIGINT/SIGTERM, an exception) before commit(), the output directory keeps every
 // previous file byte for byte and the staging folder disappears; commit() moves the staged files
 // over their final names (one rename each, with SIGINT/SIGTERM held back meanwhile), so a
