@@ -1,7 +1,8 @@
-// The environment refusing: an output path under a regular file, a file size limit, a full disk
-// and a file system out of inodes (a small tmpfs in a private mount namespace, where the system
-// allows one), a thread limit. Each is exit 5 with the path and the system's reason, and leaves
-// the output directory as it was (or nothing at all), never a staging folder or a temporary.
+// The environment refusing: an output path under a regular file, a file size limit, a full disk,
+// a file system out of inodes and a read-only one (a small tmpfs in a private mount namespace,
+// where the system allows one), a thread limit. Each is exit 5 with the path and the system's
+// reason, and leaves the output directory as it was (or nothing at all), never a staging folder
+// or a temporary.
 #include <gtest/gtest.h>
 #include <sched.h>
 #include <signal.h>
@@ -138,6 +139,21 @@ TEST_F(SmallDisk, NoInodesIsExit5AndLeavesThePreviousOutputs) {
   EXPECT_NE(r.err.find("No space left on device"), std::string::npos) << r.err;
   EXPECT_EQ(contents(out), before) << "previous outputs changed";
   expect_no_leftovers(out);
+}
+
+// A read-only file system (the small disk remounted read-only; chmod would not stop root, who
+// runs the tests in CI): `pareto` cannot add its files to OUT, says so, and changes nothing.
+TEST_F(SmallDisk, ReadOnlyFileSystemIsExit5AndChangesNothing) {
+  if (!mount_disk("size=8m")) GTEST_SKIP() << "cannot mount a tmpfs here: " << std::strerror(errno);
+  const std::string out = disk_ + "/out";
+  ASSERT_EQ(run_cli({"abstract", kTiny, "-o", out, "-N", "100", "-q"}, scratch_.path()).exit_code, 0);
+  const auto before = contents(out);
+  ASSERT_EQ(::mount(nullptr, disk_.c_str(), nullptr, MS_REMOUNT | MS_RDONLY, nullptr), 0) << std::strerror(errno);
+  const auto r = run_cli({"pareto", out}, scratch_.path());
+  EXPECT_EQ(r.exit_code, 5) << r.err;
+  EXPECT_NE(r.err.find("Read-only file system"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(out), std::string::npos) << r.err;
+  EXPECT_EQ(contents(out), before);
 }
 
 // Threads the system refuses: with RLIMIT_STACK at 256 MiB every thread's stack is 256 MiB, and an
