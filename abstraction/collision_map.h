@@ -6,6 +6,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -15,7 +16,12 @@ namespace tradeoff {
 
 class CollisionMap {
  public:
+  // The raster has at most kMaxCells cells (one byte each): a workspace too large for cells of
+  // `cell_m` gets larger cells, which leaves every answer exact (more points fall back to the
+  // polygon test) and bounds the map's memory whatever the bounds.
+  static constexpr std::size_t kMaxCells = std::size_t{1} << 22;
   CollisionMap(const Workspace& workspace, double robot_radius_m, double cell_m = 0.02);
+  std::size_t cell_count() const { return cells_.size(); }
 
   // Exactly clearance(x, y) < 0. The raster covers [x_min, x_min + nx cell] x [y_min, ...]; a
   // point on its upper edge (x = x_max when the width is a whole number of cells) belongs to the

@@ -392,11 +392,12 @@ TriangularMdp build_mdp(const Scenario& sc, const BuildOptions& options, BuildSt
       if (on_chain) builder.abandon_chain();
     }
   };
-  // Workers take columns from `next`: with fewer threads than asked (a thread limit) the calling
-  // thread's worker takes more of them.
-  std::vector<std::thread> pool = start_worker_threads(1, threads, [&](unsigned) { worker(false); });
-  worker(on_chain);
-  for (auto& t : pool) t.join();
+  run_worker_threads(
+      threads, [&](unsigned t) { worker(t == 0 && on_chain); },
+      [&] {
+        next = n + 1;
+        if (on_chain) builder.abandon_chain();
+      });
   if (error) std::rethrow_exception(error);
   prov.timeouts = timeouts;
 

@@ -303,13 +303,12 @@ class FrontBuilder {
       if (threads == 1 || batch.size() == 1) {
         for (std::size_t b = 0; b < batch.size(); ++b) work(b);
       } else {
-        auto stride = [&](unsigned t) {
-          for (std::size_t b = t; b < batch.size(); b += threads) work(b);
-        };
-        std::vector<std::thread> pool = start_worker_threads(0, threads, stride);
-        // Strides whose thread the system refused run here.
-        for (auto t = static_cast<unsigned>(pool.size()); t < threads; ++t) stride(t);
-        for (auto& th : pool) th.join();
+        run_worker_threads(
+            threads,
+            [&](unsigned t) {
+              for (std::size_t b = t; b < batch.size(); b += threads) work(b);
+            },
+            [] {});
       }
       stats_.oracle_calls += batch.size();
       for (FacetQuery* q : batch)

@@ -222,9 +222,8 @@ FigureSet make_run_figures(const Scenario& sc, const ParetoReport& report,
       jobs[k].result = run_gnuplot((fs::path(scripts) / jobs[k].script).string(), jobs[k].vars, fig.string(), part_log(k));
   };
   const unsigned threads = std::max(1u, std::min(2u, std::thread::hardware_concurrency()));
-  std::vector<std::thread> pool = start_worker_threads(1, threads, [&](unsigned) { worker(); });
-  worker();
-  for (auto& t : pool) t.join();
+  run_worker_threads(
+      threads, [&](unsigned) { worker(); }, [&] { next = jobs.size(); });
 
   const std::string log = (fig / "gnuplot.log").string();
   std::string joined;
