@@ -160,6 +160,11 @@ TEST_F(SmallDisk, ReadOnlyFileSystemIsExit5AndChangesNothing) {
 // address-space limit of 2 GiB grants only a few of the 64 asked for (RLIMIT_NPROC would be the
 // direct limit, but root is exempt from it).
 TEST(EnvironmentErrors, RefusedThreadsAreExit5NotATerminate) {
+#if defined(__SANITIZE_ADDRESS__)
+  // AddressSanitizer reserves terabytes of address space for its shadow memory, so the process
+  // cannot start at all under a 2 GiB RLIMIT_AS; the Release pass runs this test.
+  GTEST_SKIP() << "needs a 2 GiB address-space limit, which an AddressSanitizer build cannot start under";
+#endif
   ScratchDir scratch;
   const std::string out = scratch / "out";
   const auto limit = [] {
