@@ -226,7 +226,8 @@ TEST(ConcurrentWriters, TheSecondIsRefusedAndTheFirstCompletes) {
     EXPECT_NE(second.err.find("another tradeoff process"), std::string::npos) << second.err;
     EXPECT_NE(second.err.find(".partial-" + std::to_string(first)), std::string::npos) << second.err;
   }
-  EXPECT_EQ(wait_exit(first), 0);
+  // The first abstraction takes a minute or more under the sanitizers on a loaded machine.
+  EXPECT_EQ(wait_exit(first, 50000), 0);
   // Exactly the first one's outputs: its particle count, no staging folder of the second.
   EXPECT_NE(slurp(out + "/mdp.json").find("\"particles\": 8000"), std::string::npos);
   for (const std::string& name : list_tree(out)) {
