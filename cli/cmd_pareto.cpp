@@ -106,16 +106,15 @@ int run_pareto(const std::vector<std::string>& args) {
     mdp = abstract_scenario(*scenario, ab, &stats);
     write_mdp_json(mdp, (fs::path(staged->path()) / "mdp.json").string());
     print_abstraction_summary(std::cout, *scenario, mdp, stats);
-  } else if (has_extension(input, {".tra"})) {
+  } else if (has_extension(input, {".tra", ".json"})) {
+    // A model file: the results go beside it unless -o says otherwise.
     if (out_dir.empty()) out_dir = fs::path(input).parent_path().string();
     if (out_dir.empty()) out_dir = ".";
     staged.emplace(out_dir);
-    mdp = read_explicit_checked(input, &explicit_info);
-  } else if (has_extension(input, {".json"})) {
-    if (out_dir.empty()) out_dir = fs::path(input).parent_path().string();
-    if (out_dir.empty()) out_dir = ".";
-    staged.emplace(out_dir);
-    mdp = read_mdp_json(input, ab.max_memory_bytes());
+    if (has_extension(input, {".tra"}))
+      mdp = read_explicit_checked(input, &explicit_info);
+    else
+      mdp = read_mdp_json(input, ab.max_memory_bytes());
   } else {
     throw InputError(input, 0, "", "expected an output directory, a scenario (.yaml), mdp.json or a .tra file");
   }

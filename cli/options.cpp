@@ -1,7 +1,6 @@
 #include "cli/options.h"
 
 #include <cmath>
-#include <filesystem>
 #include <iostream>
 #include <thread>
 
@@ -88,15 +87,6 @@ unsigned resolve_threads(unsigned requested) {
   if (requested > 0) return requested;
   unsigned hw = std::thread::hardware_concurrency();
   return hw == 0 ? 1 : hw;
-}
-
-void ensure_output_directory(const std::string& dir) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
-    throw InputError(dir, 0, "-o", "exists and is not a directory");
-  fs::create_directories(dir, ec);
-  if (ec) throw InputError(dir, 0, "-o", "cannot create the output directory: " + ec.message());
 }
 
 }  // namespace tradeoff::cli

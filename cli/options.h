@@ -26,7 +26,4 @@ inline constexpr unsigned kMaxThreads = 1024;
 // above kMaxThreads.
 unsigned resolve_threads(unsigned requested);
 
-// Creates OUT (and parents) if missing; InputError if it exists as a non-directory.
-void ensure_output_directory(const std::string& dir);
-
 }  // namespace tradeoff::cli

@@ -18,6 +18,7 @@ namespace tradeoff {
 namespace {
 
 using testing::scenario_yaml;
+using testing::wall_ahead_yaml;
 
 BuildOptions quiet(unsigned threads = 1) {
   BuildOptions o;
@@ -370,12 +371,7 @@ TEST(MdpBuilder, HalfPlaneCollisionMatchesTheClosedForm) {
 // noise), so every particle of either action at s_0^0 collides there, and each action costs
 // exactly one step: dt = 0.03125 s, base 42 W x dt = 1.3125 J off, plus P_on 8 W x dt = 0.25 J on.
 TEST(MdpBuilder, ACollidingStepIsCountedInDurationAndEnergy) {
-  Scenario sc = load_scenario_text(
-      scenario_yaml({{"obstacles", "[{polygon: [[1.02, 0.5], [1.5, 0.5], [1.5, 1.5], [1.02, 1.5]]}]"},
-                     {"initial_state", "[1.0, 1.0, 1.0, 0.0]"},
-                     {"waypoints", "[[2.0, 1.0], [3.0, 2.4], [4.0, 3.0]]"},
-                     {"abstraction", "{particles: 16, seed: 1}"}}),
-      "wall-ahead.yaml");
+  Scenario sc = load_scenario_text(wall_ahead_yaml(), "wall-ahead.yaml");
   sc.sigma_w = 0.0;
   sc.odometry.sigma = 0.0;
   sc.localization.sigma = 0.0;

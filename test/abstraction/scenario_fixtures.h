@@ -44,4 +44,13 @@ inline std::string scenario_yaml(std::map<std::string, std::string> over = {}) {
          "objectives: " + d["objectives"] + "\n" + d["extra"];
 }
 
+// A robot starting at 1 m/s toward a wall 0.02 m ahead (x1 = 1.02 m): with the noise set to zero
+// after loading, it is inside the wall after its first Euler step (x1 = 1.03125 m at dt = 1/32 s).
+inline std::string wall_ahead_yaml() {
+  return scenario_yaml({{"obstacles", "[{polygon: [[1.02, 0.5], [1.5, 0.5], [1.5, 1.5], [1.02, 1.5]]}]"},
+                        {"initial_state", "[1.0, 1.0, 1.0, 0.0]"},
+                        {"waypoints", "[[2.0, 1.0], [3.0, 2.4], [4.0, 3.0]]"},
+                        {"abstraction", "{particles: 16, seed: 1}"}});
+}
+
 }  // namespace tradeoff::testing

@@ -27,6 +27,7 @@ namespace tradeoff {
 namespace {
 
 using testing::scenario_yaml;
+using testing::wall_ahead_yaml;
 
 BuildOptions quiet_build() {
   BuildOptions o;
@@ -106,12 +107,7 @@ TEST(ClosedLoopRobot, ZeroNoiseSigmaOnMatchesThePrediction) {
 // sigma_on it collides in that step with localization on (1 step, 42 W + 8 W for dt = 0.03125 s
 // = 1.5625 J), under sigma_off with it off (1.3125 J); either way its run ends there.
 TEST(ClosedLoopRobot, ACollidingStepIsCountedInDurationAndEnergy) {
-  Scenario sc = load_scenario_text(
-      scenario_yaml({{"obstacles", "[{polygon: [[1.02, 0.5], [1.5, 0.5], [1.5, 1.5], [1.02, 1.5]]}]"},
-                     {"initial_state", "[1.0, 1.0, 1.0, 0.0]"},
-                     {"waypoints", "[[2.0, 1.0], [3.0, 2.4], [4.0, 3.0]]"},
-                     {"abstraction", "{particles: 16, seed: 1}"}}),
-      "wall-ahead.yaml");
+  Scenario sc = load_scenario_text(wall_ahead_yaml(), "wall-ahead.yaml");
   sc.sigma_w = 0.0;
   sc.odometry.sigma = 0.0;
   sc.localization.sigma = 0.0;
