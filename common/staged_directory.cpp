@@ -102,9 +102,36 @@ pid_t trailing_pid(const std::string& name, const std::string& marker) {
 
 bool process_is_gone(pid_t pid) { return pid > 0 && ::kill(pid, 0) != 0 && errno == ESRCH; }
 
+// Written into a staging folder when every file is staged, just before they are moved in.
+constexpr const char* kCompleteMarker = ".complete";
+
+// Moves every file below `staging` (but the marker) over its name below `final_dir`.
+void move_in(const std::string& staging, const std::string& final_dir) {
+  std::vector<fs::path> files;
+  std::error_code ec;
+  for (fs::recursive_directory_iterator it(staging, ec), end; !ec && it != end; it.increment(ec))
+    if (!it->is_directory() && it->path().lexically_relative(staging) != kCompleteMarker)
+      files.push_back(fs::relative(it->path(), staging));
+  if (ec) throw EnvironmentError(staging, "cannot list the staging folder", ec.value());
+  for (const fs::path& rel : files) {
+    const fs::path to = fs::path(final_dir) / rel;
+    if (rel.has_parent_path()) {
+      fs::create_directories(to.parent_path(), ec);
+      if (ec) throw EnvironmentError(to.parent_path().string(), "cannot create the output folder", ec.value());
+    }
+    fs::rename(fs::path(staging) / rel, to, ec);
+    if (ec)
+      throw EnvironmentError(to.string(), "cannot move " + (fs::path(staging) / rel).string() + " onto this file",
+                             ec.value());
+  }
+}
+
 // Under the lock: no live process writes `dir` through a StagedDirectory, so every staging
 // folder is a dead process's (or one of an earlier process with our pid); temporaries are
 // removed only when their process is gone (`schedule -o FILE` writes one without the lock).
+// A staging folder with the marker belongs to a process killed while it moved its outputs in
+// (SIGKILL cannot be held back): its remaining files are moved in, so that the directory holds
+// that run's outputs whole rather than a mix of two runs.
 void remove_leftovers(const std::string& dir) {
   std::error_code ec;
   std::vector<fs::path> stale;
@@ -117,7 +144,19 @@ void remove_leftovers(const std::string& dir) {
       stale.push_back(it->path());
     }
   }
-  for (const fs::path& p : stale) fs::remove_all(p, ec);
+  for (const fs::path& p : stale) {
+    if (fs::exists(p / kCompleteMarker, ec)) {
+      try {
+        move_in(p.string(), p.parent_path().string());
+      } catch (const EnvironmentError& e) {
+        throw EnvironmentError(e.path(),
+                               "cannot finish moving in what an interrupted run staged in " + p.string() +
+                                   " (expected it moved in, or that folder removed, by hand)",
+                               e.error_number());
+      }
+    }
+    fs::remove_all(p, ec);
+  }
 }
 
 // The staging folders in `dir` now (named in the refusal: they tell whose lock it is).
@@ -172,7 +211,14 @@ StagedDirectory::StagedDirectory(const std::string& final_dir) : final_(final_di
                           "; expected it to finish first, or another -o");
   }
   // Without the lock a live writer's staging folder cannot be told from a dead one's: keep them.
-  if (lock_fd_ >= 0) remove_leftovers(final_dir);
+  if (lock_fd_ >= 0) {
+    try {
+      remove_leftovers(final_dir);
+    } catch (...) {
+      ::close(lock_fd_);
+      throw;
+    }
+  }
   staging_ = (fs::path(final_dir) / (".partial-" + std::to_string(::getpid()))).string();
   if (::mkdir(staging_.c_str(), 0777) != 0) {
     const int err = errno;
@@ -183,7 +229,8 @@ StagedDirectory::StagedDirectory(const std::string& final_dir) : final_(final_di
 }
 
 StagedDirectory::~StagedDirectory() {
-  if (!committed_) {
+  // A commit cut short keeps its folder (with the marker): the next command finishes it.
+  if (!committed_ && !moving_in_) {
     std::error_code ec;
     fs::remove_all(staging_, ec);
   }
@@ -197,26 +244,18 @@ std::string StagedDirectory::final_path_of(const std::string& staged_file) const
 
 void StagedDirectory::commit() {
   const SignalHold hold;
-  std::vector<fs::path> files;
-  std::error_code ec;
-  for (fs::recursive_directory_iterator it(staging_, ec), end; !ec && it != end; it.increment(ec))
-    if (!it->is_directory()) files.push_back(fs::relative(it->path(), staging_));
-  if (ec) throw EnvironmentError(staging_, "cannot list the staging folder", ec.value());
-  for (const fs::path& rel : files) {
-    const fs::path to = fs::path(final_) / rel;
-    if (rel.has_parent_path()) {
-      fs::create_directories(to.parent_path(), ec);
-      if (ec) throw EnvironmentError(to.parent_path().string(), "cannot create the output folder", ec.value());
-    }
-    fs::rename(fs::path(staging_) / rel, to, ec);
-    if (ec)
-      throw EnvironmentError(to.string(), "cannot move " + (fs::path(staging_) / rel).string() + " onto this file",
-                             ec.value());
-  }
-  committed_ = true;
-  fs::remove_all(staging_, ec);
+  const std::string marker = staging_ + "/" + kCompleteMarker;
+  const int fd = ::open(marker.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd < 0) throw EnvironmentError(marker, "cannot mark the staged outputs complete", errno);
+  ::close(fd);
+  // From here the folder is the new outputs whole: no signal path may remove it any more.
+  moving_in_ = true;
   g_staging.remove(slot_);
   slot_ = -1;
+  move_in(staging_, final_);
+  committed_ = true;
+  std::error_code ec;
+  fs::remove_all(staging_, ec);
 }
 
 void remove_staged_directories() { g_staging.for_each(remove_tree_signal_safe); }

@@ -15,9 +15,11 @@ namespace tradeoff {
 // temporaries of processes that no longer exist), and creates its own staging folder. On a file
 // system without flock (some network file systems) it works unlocked and removes nothing.
 // Interrupted (SIGINT/SIGTERM, an exception) before commit(), the output directory keeps every
-// previous file byte for byte and the staging folder disappears; commit() moves the staged files
-// over their final names (one rename each, with SIGINT/SIGTERM held back meanwhile), so a
-// reader sees either the previous outputs or the new ones, never a mix of two runs. Files the
+// previous file byte for byte and the staging folder disappears; commit() marks the staging
+// folder complete and moves the staged files over their final names (one rename each, with
+// SIGINT/SIGTERM held back meanwhile). A commit cut short (SIGKILL, a failing rename) leaves the
+// marked folder; the next command on the directory moves its remaining files in before anything
+// else, so the directory ends with one run's outputs whole, never a mix of two runs. Files the
 // command does not write stay as they were. Failures of the system throw EnvironmentError.
 class StagedDirectory {
  public:
@@ -38,6 +40,7 @@ class StagedDirectory {
   std::string staging_;
   int lock_fd_ = -1;
   bool committed_ = false;
+  bool moving_in_ = false;  // commit() has marked the folder complete
   int slot_ = -1;  // this folder's entry in the table the signal handler reads
 };
 

@@ -1,6 +1,7 @@
 // StagedDirectory: files written into the staging folder reach the output directory only on
 // commit(), replacing the previous ones; abandoned or cleaned up by the signal path, the staging
-// folder (with nested folders) disappears and the output directory is untouched.
+// folder (with nested folders) disappears and the output directory is untouched; a commit cut
+// short is finished by the next command.
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -104,6 +105,67 @@ TEST(StagedDirectory, RemovesWhatDeadProcessesLeft) {
     EXPECT_TRUE(fs::exists(dir / alive));
   }
   EXPECT_EQ(list_tree(dir.path()), (std::set<std::string>{"report.md", "figures", "figures/a.dat", alive}));
+}
+
+// What a run killed by SIGKILL in the middle of commit() leaves: its marked staging folder with
+// the files not yet moved, the others already in place. The next command finishes the move.
+TEST(StagedDirectory, ARunKilledWhileMovingInIsFinishedByTheNextCommand) {
+  ScratchDir dir;
+  previous_run(dir);
+  const std::string staging = ".partial-" + std::to_string(dead_pid());
+  fs::create_directories(dir / (staging + "/figures"));
+  std::ofstream(dir / (staging + "/.complete"));
+  std::ofstream(dir / (staging + "/figures/a.dat")) << "new a";
+  write_file_atomically(dir / "report.md", "new report");  // moved in before the kill
+  {
+    StagedDirectory next(dir.path());
+    EXPECT_EQ(slurp(dir / "figures/a.dat"), "new a");
+    EXPECT_FALSE(fs::exists(dir / staging));
+  }
+  EXPECT_EQ(slurp(dir / "report.md"), "new report");
+  EXPECT_EQ(list_tree(dir.path()), (std::set<std::string>{"report.md", "figures", "figures/a.dat"}));
+}
+
+// An unmarked folder of a killed run is discarded, whatever it holds (the previous test's
+// counterpart: without the marker the run had not finished staging).
+TEST(StagedDirectory, AnUnmarkedFolderOfAKilledRunIsDiscarded) {
+  ScratchDir dir;
+  previous_run(dir);
+  const std::string staging = ".partial-" + std::to_string(dead_pid());
+  fs::create_directories(dir / staging);
+  std::ofstream(dir / (staging + "/report.md")) << "half a report";
+  { StagedDirectory next(dir.path()); }
+  EXPECT_EQ(slurp(dir / "report.md"), "old report");
+  EXPECT_EQ(list_tree(dir.path()), (std::set<std::string>{"report.md", "figures", "figures/a.dat"}));
+}
+
+// A rename that fails in commit() (here a staged file named like a folder of the directory)
+// keeps the marked staging folder; the next command refuses naming the file until the obstacle
+// is gone, then moves the rest in.
+TEST(StagedDirectory, ACommitThatFailsHalfwayIsFinishedOnceTheObstacleIsGone) {
+  ScratchDir dir;
+  previous_run(dir);
+  std::string staging;
+  {
+    StagedDirectory staged(dir.path());
+    staging = staged.path();
+    write_file_atomically(staged.path() + "/report.md", "new report");
+    write_file_atomically(staged.path() + "/figures", "a file where the directory has a folder");
+    EXPECT_THROW(staged.commit(), EnvironmentError);
+  }
+  ASSERT_TRUE(fs::exists(staging + "/.complete")) << "the failed commit discarded the staged outputs";
+  try {
+    StagedDirectory next(dir.path());
+    ADD_FAILURE() << "the obstacle was moved over or ignored";
+  } catch (const EnvironmentError& e) {
+    EXPECT_NE(std::string(e.what()).find(dir / "figures"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("interrupted run"), std::string::npos) << e.what();
+  }
+  fs::remove_all(dir / "figures");
+  { StagedDirectory next(dir.path()); }
+  EXPECT_EQ(slurp(dir / "report.md"), "new report");
+  EXPECT_EQ(slurp(dir / "figures"), "a file where the directory has a folder");
+  EXPECT_EQ(list_tree(dir.path()), (std::set<std::string>{"report.md", "figures"}));
 }
 
 TEST(StagedDirectory, ASecondWriterIsRefusedUntilTheFirstIsDone) {
