@@ -74,7 +74,7 @@ int run_export(const std::vector<std::string>& args) {
     if (!vm.count("objectives")) duration = exporters::scenario_has_duration_objective(sc);
   } else if (ends_with(input, ".tra")) {
     staged.emplace(out_dir);
-    mdp = exporters::read_explicit_model(input);
+    mdp = exporters::read_explicit_model(input, nullptr, ab.max_memory_bytes());
   } else {
     std::string json = input;
     if (fs::is_directory(input, ec)) json = (fs::path(input) / "mdp.json").string();

@@ -35,9 +35,10 @@ bool has_extension(const std::string& path, std::initializer_list<const char*> e
   return false;
 }
 
-TriangularMdp read_explicit_checked(const std::string& path, std::optional<exporters::ExplicitReadInfo>* info) {
+TriangularMdp read_explicit_checked(const std::string& path, std::optional<exporters::ExplicitReadInfo>* info,
+                                    std::size_t max_memory_bytes) {
   exporters::ExplicitReadInfo read;
-  TriangularMdp mdp = exporters::read_explicit_model(path, &read);
+  TriangularMdp mdp = exporters::read_explicit_model(path, &read, max_memory_bytes);
   *info = std::move(read);
   return mdp;
 }
@@ -91,7 +92,7 @@ int run_pareto(const std::vector<std::string>& args) {
     if (fs::exists(json, ec)) {
       mdp = read_mdp_json(json.string(), ab.max_memory_bytes());
     } else if (fs::exists(fs::path(input) / "model.tra", ec)) {
-      mdp = read_explicit_checked(input, &explicit_info);
+      mdp = read_explicit_checked(input, &explicit_info, ab.max_memory_bytes());
     } else {
       throw InputError(input, 0, "", "holds neither mdp.json (run `tradeoff abstract` first) nor model.tra");
     }
@@ -112,7 +113,7 @@ int run_pareto(const std::vector<std::string>& args) {
     if (out_dir.empty()) out_dir = ".";
     staged.emplace(out_dir);
     if (has_extension(input, {".tra"}))
-      mdp = read_explicit_checked(input, &explicit_info);
+      mdp = read_explicit_checked(input, &explicit_info, ab.max_memory_bytes());
     else
       mdp = read_mdp_json(input, ab.max_memory_bytes());
   } else {

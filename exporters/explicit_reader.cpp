@@ -128,8 +128,33 @@ struct TraResult {
   Header header;
 };
 
-TraResult read_tra(LineReader& r) {
+// Bytes the reader keeps per state, choice and transition of the .tra (counted twice: a vector
+// holds up to twice what it uses while it grows), with 16 bytes of allocator overhead per
+// allocation.
+constexpr std::size_t kHeapBlock = 16;
+constexpr std::size_t kStateBytes = 2 * (sizeof(MdpState) + sizeof(std::vector<std::vector<int>>) +
+                                         sizeof(std::vector<std::string>));
+constexpr std::size_t kChoiceBytes =
+    2 * (sizeof(Choice) + sizeof(std::vector<int>) + sizeof(std::string) + 2 * kHeapBlock);
+constexpr std::size_t kTransitionBytes = 2 * (sizeof(Transition) + sizeof(int));
+
+std::string mib(double bytes) {
+  std::ostringstream s;
+  s.precision(4);  // caps below 1 MiB (--max-memory 0.05) stay readable
+  s << bytes / (1024.0 * 1024.0);
+  return s.str();
+}
+
+TraResult read_tra(LineReader& r, std::size_t max_memory_bytes) {
   TraResult res;
+  std::size_t kept_bytes = 0;
+  auto keep = [&](std::size_t bytes, int line) {
+    kept_bytes += bytes;
+    if (max_memory_bytes > 0 && kept_bytes > max_memory_bytes)
+      r.fail(line, "the model read up to this line already needs " + mib(static_cast<double>(kept_bytes)) +
+                       " MiB, above the memory cap of " + mib(static_cast<double>(max_memory_bytes)) +
+                       " MiB (--max-memory); expected a smaller model or a larger --max-memory");
+  };
   res.header = read_header(r, "transitions");
   const std::uint64_t n = res.header.states;
   // States are added as their rows come (sorted, none skipped), so that a header declaring
@@ -180,6 +205,7 @@ TraResult read_tra(LineReader& r) {
       if (src > res.states.size())
         deadlock(res.states.size(), l->number,
                  ": the rows go from state " + std::to_string(prev_src) + " to state " + std::to_string(src));
+      keep(kChoiceBytes + action.size() + (src == res.states.size() ? kStateBytes : 0), l->number);
       if (src == res.states.size()) {
         res.states.emplace_back();
         res.lines.emplace_back();
@@ -206,6 +232,7 @@ TraResult read_tra(LineReader& r) {
     last_row_line = l->number;
     choice_sum += p;
     if (p == 0.0) continue;  // PRISM never writes these; they carry nothing
+    keep(kTransitionBytes, l->number);
     choice.transitions.push_back(Transition{static_cast<StateId>(dst), 0, p});
     res.lines[src].back().push_back(l->number);
   }
@@ -430,7 +457,7 @@ TriangularMdp read_explicit_model(const ExplicitSources& src, ExplicitReadInfo* 
   info.tra_path = src.tra_name;
   info.lab_path = src.lab_name;
   LineReader tra_reader(*src.tra, src.tra_name);
-  TraResult tra = read_tra(tra_reader);
+  TraResult tra = read_tra(tra_reader, src.max_memory_bytes);
   check_acyclic(tra, tra_reader);
 
   LineReader lab_reader(*src.lab, src.lab_name);
@@ -479,7 +506,7 @@ TriangularMdp read_explicit_model(const ExplicitSources& src, ExplicitReadInfo* 
   return mdp;
 }
 
-TriangularMdp read_explicit_model(const std::string& path, ExplicitReadInfo* info) {
+TriangularMdp read_explicit_model(const std::string& path, ExplicitReadInfo* info, std::size_t max_memory_bytes) {
   const std::string prefix = prefix_of(path);
   auto open = [](const std::string& p, const char* what) {
     auto in = std::make_unique<std::ifstream>(p, std::ios::binary);
@@ -489,7 +516,7 @@ TriangularMdp read_explicit_model(const std::string& path, ExplicitReadInfo* inf
   auto tra = open(prefix + ".tra", "transition");
   auto lab = open(prefix + ".lab", "label");
   std::vector<std::unique_ptr<std::ifstream>> trews;
-  ExplicitSources src{tra.get(), prefix + ".tra", lab.get(), prefix + ".lab", {}};
+  ExplicitSources src{tra.get(), prefix + ".tra", lab.get(), prefix + ".lab", {}, max_memory_bytes};
   const auto found = find_trew(prefix);
   // Without a reward file every energy and duration would silently be 0.
   if (found.empty())

@@ -4,6 +4,7 @@
 // one; .trew files named "energy", "energy_loc", "duration" give the rewards, others are ignored.
 #pragma once
 
+#include <cstddef>
 #include <iosfwd>
 #include <string>
 #include <utility>
@@ -31,7 +32,8 @@ struct ExplicitReadInfo {
 // Throws InputError with file:line for: rows of a choice not summing to 1 (within 1e-9), unknown
 // states, unsorted or malformed rows, counts not matching the header, cycles other than
 // probability-1 self-loops, missing or ambiguous labels, and (path overload) no .trew at all.
-TriangularMdp read_explicit_model(const std::string& path, ExplicitReadInfo* info = nullptr);
+TriangularMdp read_explicit_model(const std::string& path, ExplicitReadInfo* info = nullptr,
+                                  std::size_t max_memory_bytes = 0);
 
 // The same from streams (tests, fuzzing); names are used in messages.
 struct ExplicitSources {
@@ -40,6 +42,10 @@ struct ExplicitSources {
   std::istream* lab = nullptr;
   std::string lab_name;
   std::vector<std::pair<std::istream*, std::string>> trew;  // (stream, name for messages)
+  // The reader streams line by line; what it keeps grows with the rows. It counts the bytes of
+  // every state, choice and transition as it adds them (twice, for the vectors' growth) and
+  // refuses (InputError at the line reached) a model that would need more than this; 0 = no cap.
+  std::size_t max_memory_bytes = 0;
 };
 TriangularMdp read_explicit_model(const ExplicitSources& sources, ExplicitReadInfo* info = nullptr);
 

@@ -366,6 +366,10 @@
   args: [pareto, '{case}/model.tra', -o, '{out}', -q]
   exit: 2
   stderr: [model-energy.trew, no reward file next to, model.tra, model1.trew]
+- name: explicit-over-memory-cap
+  args: [pareto, '{case}/model.tra', -o, '{out}', -q, --max-memory, '0.05']
+  exit: 2
+  stderr: ['model.tra:', 'above the memory cap of 0.05 MiB (--max-memory)', the model read up to this line]
 - name: explicit-no-energy-reward
   args: [pareto, '{case}/model.tra', -o, '{out}', -q]
   exit: 2

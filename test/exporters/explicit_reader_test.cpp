@@ -65,6 +65,50 @@ TEST(ExplicitReader, AcceptsAGoodSmallModel) {
             "(no error)");
 }
 
+// A chain of `decisions` states, each with "off" to the next and "on" to coll; then targ, coll.
+struct ChainModel {
+  std::string tra, lab;
+};
+ChainModel chain_model(std::size_t decisions) {
+  const std::size_t targ = decisions, coll = decisions + 1;
+  std::string tra = "# Transitions (MDP)\n" + std::to_string(decisions + 2) + " " + std::to_string(2 * decisions + 2) +
+                    " " + std::to_string(2 * decisions + 2) + "\n";
+  for (std::size_t i = 0; i < decisions; ++i) {
+    tra += std::to_string(i) + " 0 " + std::to_string(i + 1) + " 1 off\n";
+    tra += std::to_string(i) + " 1 " + std::to_string(coll) + " 1 on\n";
+  }
+  tra += std::to_string(targ) + " 0 " + std::to_string(targ) + " 1 stay\n";
+  tra += std::to_string(coll) + " 0 " + std::to_string(coll) + " 1 stay\n";
+  const std::string lab = "0=\"init\" 1=\"coll\" 2=\"targ\"\n0: 0\n" + std::to_string(coll) + ": 1\n" +
+                          std::to_string(targ) + ": 2\n";
+  return {tra, lab};
+}
+
+// The reader keeps about 2 * 200 bytes per choice: 20000 decision states (40002 choices, a
+// 0.7 MB file) need about 16 MiB, so a 4 MiB cap stops it partway, at the row where the count
+// passes the cap, and 64 MiB does not.
+TEST(ExplicitReader, AModelAboveTheMemoryCapIsRefusedAtTheRowThatPassesIt) {
+  const ChainModel m = chain_model(20000);
+  auto read = [&](std::size_t cap_bytes) {
+    std::istringstream t(m.tra), l(m.lab);
+    ExplicitSources src{&t, "big.tra", &l, "big.lab", {}, cap_bytes};
+    return read_explicit_model(src);
+  };
+  try {
+    read(std::size_t{4} << 20);
+    ADD_FAILURE() << "read above the cap";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_THAT(what, HasSubstr("big.tra:"));
+    EXPECT_THAT(what, HasSubstr("memory cap of 4 MiB (--max-memory)"));
+    const int line = std::stoi(what.substr(what.find("big.tra:") + 8));
+    EXPECT_GT(line, 1000) << what;   // not refused from the header
+    EXPECT_LT(line, 30000) << what;  // stopped well before the end (line 40004)
+  }
+  EXPECT_EQ(read(std::size_t{64} << 20).state_count(), 20002u);
+  EXPECT_EQ(read(0).state_count(), 20002u);  // 0: no cap
+}
+
 TEST(ExplicitReader, RejectsRowsNotSummingToOneWithTheirLine) {
   const std::string e = error_of("# Transitions (MDP)\n3 3 4\n0 0 1 0.5 on\n0 0 2 0.4 on\n1 0 1 1 stay\n2 0 2 1 stay\n");
   EXPECT_THAT(e, HasSubstr("bad.tra:3:"));
