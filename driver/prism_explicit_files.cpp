@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -57,6 +58,16 @@ std::vector<std::string> split_tuple(const std::string& inside) {
 }  // namespace
 
 std::string read_text_file(const std::string& path, const char* what) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (!ec && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+    throw ExternalError(fmt::format("cannot read the {} file: not a regular file", what), path);
+  const std::uintmax_t size = ec ? 0 : std::filesystem::file_size(path, ec);
+  if (!ec && size > kMaxPrismOutputBytes)
+    throw ExternalError(fmt::format("the {} file is {:.1f} MiB, above the {} MiB this tool reads from PRISM "
+                                    "(expected PRISM's output for one of our models)",
+                                    what, static_cast<double>(size) / (1024.0 * 1024.0), kMaxPrismOutputBytes >> 20),
+                        path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ExternalError(fmt::format("cannot read the {} file", what), path);
   std::ostringstream content;

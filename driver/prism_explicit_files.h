@@ -52,7 +52,13 @@ struct StatesFile {
 StatesFile parse_states(const std::string& text, const std::string& file);
 StatesFile read_states(const std::string& path);
 
-// Reads a whole file; ExternalError naming it if it cannot be read.
+// PRISM's logs and its exports of our models are kilobytes to some megabytes (a 300-waypoint
+// model's adversary is about 10 MB); a larger file is not one of them (a runaway log, a device
+// or FIFO at the path) and reading it whole would hold it in memory more than once.
+inline constexpr std::uintmax_t kMaxPrismOutputBytes = std::uintmax_t{256} << 20;
+
+// Reads a whole file written by PRISM; ExternalError naming it if it cannot be read, is not a
+// regular file or is larger than kMaxPrismOutputBytes (checked before reading).
 std::string read_text_file(const std::string& path, const char* what);
 
 }  // namespace tradeoff

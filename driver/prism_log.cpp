@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "common/input_error.h"
+#include "driver/prism_explicit_files.h"
 
 namespace tradeoff {
 namespace {
@@ -65,12 +66,6 @@ PrismLog parse_prism_log(const std::string& text) {
   return log;
 }
 
-PrismLog read_prism_log(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ExternalError("cannot read the PRISM log", path);
-  std::ostringstream content;
-  content << in.rdbuf();
-  return parse_prism_log(content.str());
-}
+PrismLog read_prism_log(const std::string& path) { return parse_prism_log(read_text_file(path, "PRISM log")); }
 
 }  // namespace tradeoff

@@ -4,7 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
+#include <filesystem>
+#include <fstream>
+
 #include "common/input_error.h"
+#include "driver/prism_explicit_files.h"
 #include "test/driver/prism_fixture.h"
 
 namespace tradeoff {
@@ -89,6 +95,42 @@ TEST(PrismLog, MissingFileIsAnExternalErrorNamingIt) {
   } catch (const ExternalError& e) {
     EXPECT_EQ(e.log_path(), "/nonexistent/dir/run.log");
   }
+}
+
+// A log (or adversary, states file) far larger than PRISM writes for our models is refused by
+// its size before it is read: here a sparse 300 MiB file, which takes no disk.
+TEST(PrismLog, AnOversizedFileIsRefusedBeforeItIsRead) {
+  const std::string path = ::testing::TempDir() + "oversized-prism.log";
+  { std::ofstream(path) << "PRISM\n=====\n"; }
+  std::filesystem::resize_file(path, std::uintmax_t{300} << 20);
+  for (auto read : {+[](const std::string& p) { read_prism_log(p); },
+                    +[](const std::string& p) { read_adversary(p); }}) {
+    try {
+      read(path);
+      ADD_FAILURE() << "read a 300 MiB file";
+    } catch (const ExternalError& e) {
+      EXPECT_EQ(e.log_path(), path);
+      EXPECT_NE(std::string(e.what()).find("300.0 MiB, above the 256 MiB"), std::string::npos) << e.what();
+    }
+  }
+  std::filesystem::remove(path);
+}
+
+// A FIFO at the log's path would block a reader forever; a directory is no log either.
+TEST(PrismLog, AFifoOrADirectoryIsRefusedWithoutBlocking) {
+  const std::string fifo = ::testing::TempDir() + "prism-log.fifo";
+  std::filesystem::remove(fifo);
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  for (const std::string& path : {fifo, ::testing::TempDir()}) {
+    try {
+      read_prism_log(path);
+      ADD_FAILURE() << "read " << path;
+    } catch (const ExternalError& e) {
+      EXPECT_EQ(e.log_path(), path);
+      EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos) << e.what();
+    }
+  }
+  std::filesystem::remove(fifo);
 }
 
 }  // namespace
