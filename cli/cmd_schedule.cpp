@@ -18,6 +18,7 @@
 #include "common/atomic_file.h"
 #include "common/bounded_json.h"
 #include "common/input_error.h"
+#include "common/staged_directory.h"
 #include "driver/prism_cli_options.h"
 #include "driver/prism_solver.h"
 #include "solver/mixture.h"
@@ -149,6 +150,12 @@ int run_schedule(const std::vector<std::string>& args) {
   std::error_code ec;
   if (!fs::exists(json, ec))
     throw InputError(json.string(), 0, "", "not found (run `tradeoff abstract` or `tradeoff pareto` first)");
+  // OUT is locked while its mdp.json and pareto.json are read and PRISM works in OUT/prism/, so
+  // no other writer replaces them meanwhile (a second one is refused, exit 6); the default
+  // OUT/schedule.csv is staged and moved in, another -o file written atomically.
+  StagedDirectory staged(out_dir);
+  const bool staged_output = fs::path(output) == fs::path(out_dir) / "schedule.csv";
+  const std::string written = staged_output ? (fs::path(staged.path()) / "schedule.csv").string() : output;
   const TriangularMdp mdp = read_mdp_json(json.string(), memory_cap_bytes(0));  // the default cap
   if (!mdp.is_triangular())
     throw InputError(json.string(), 0, "waypoints", "schedules need a triangular MDP");
@@ -239,12 +246,13 @@ int run_schedule(const std::vector<std::string>& args) {
   std::cout << "schedule: " << what << "\n" << values_text(values) << "\n";
   std::cout << schedule_trajectory_view(mdp, schedule);
   if (solver_comment.empty()) {
-    write_schedule_csv(schedule, output);
+    write_schedule_csv(schedule, written);
   } else {
     std::ostringstream csv;
     write_schedule_csv(schedule, csv);
-    write_file_atomically(output, solver_comment + csv.str());
+    write_file_atomically(written, solver_comment + csv.str());
   }
+  staged.commit();
   std::cout << "wrote " << output << "\n";
   return kOk;
 }

@@ -128,7 +128,7 @@ void move_in(const std::string& staging, const std::string& final_dir) {
 
 // Under the lock: no live process writes `dir` through a StagedDirectory, so every staging
 // folder is a dead process's (or one of an earlier process with our pid); temporaries are
-// removed only when their process is gone (`schedule -o FILE` writes one without the lock).
+// removed only when their process is gone (atomic files are also written outside any lock).
 // A staging folder with the marker belongs to a process killed while it moved its outputs in
 // (SIGKILL cannot be held back): its remaining files are moved in, so that the directory holds
 // that run's outputs whole rather than a mix of two runs.

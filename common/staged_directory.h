@@ -1,7 +1,7 @@
 // StagedDirectory: every command that writes an output directory (`abstract`, `export`,
-// `pareto`, `simulate`, `run`, `compare`; `crosscheck` only for the lock) writes its files into a
-// hidden staging folder inside it and moves them all in at the end, holding a lock on the
-// directory meanwhile.
+// `pareto`, `simulate`, `run`, `compare`, `schedule`; `crosscheck` only for the lock) writes its
+// files into a hidden staging folder inside it and moves them all in at the end, holding a lock on
+// the directory meanwhile.
 #pragma once
 
 #include <string>

@@ -236,7 +236,7 @@ TEST(ConcurrentWriters, TheSecondIsRefusedAndTheFirstCompletes) {
   }
 }
 
-// `pareto`, `simulate` and `export` add files to an OUT that holds a run: they are staged and
+// `pareto`, `simulate`, `export` and `schedule` add files to an OUT that holds a run: they are staged and
 // locked like `run` (here: refused while another process holds OUT), and a temporary left by a
 // dead process is removed by the next command that writes OUT.
 TEST(AddingCommands, AreLockedAndRemoveDeadProcessesTemporaries) {
@@ -265,13 +265,21 @@ TEST(AddingCommands, AreLockedAndRemoveDeadProcessesTemporaries) {
   for (const std::vector<std::string>& args :
        {std::vector<std::string>{"pareto", out},
         std::vector<std::string>{"simulate", out, "--schedule", out + "/schedules/sigma_off.csv", "-R", "5", "-q"},
-        std::vector<std::string>{"export", out, "-o", out}}) {
+        std::vector<std::string>{"export", out, "-o", out},
+        std::vector<std::string>{"schedule", out, "--sigma", "off"},
+        std::vector<std::string>{"schedule", out, "--sigma", "on", "-o", scratch / "elsewhere.csv"}}) {
     const auto r = run_cli(args, scratch.path());
     EXPECT_EQ(r.exit_code, 6) << args[0] << ": " << r.err;
   }
   EXPECT_EQ(contents_except(out, ".partial-" + std::to_string(holder)), before);
+  EXPECT_FALSE(std::filesystem::exists(scratch / "elsewhere.csv"));
   ::kill(holder, SIGTERM);
   wait_exit(holder);
+  // Unlocked again, `schedule` stages OUT/schedule.csv and moves it in.
+  const auto schedule = run_cli({"schedule", out, "--sigma", "off"}, scratch.path());
+  EXPECT_EQ(schedule.exit_code, 0) << schedule.err;
+  EXPECT_TRUE(std::filesystem::exists(out + "/schedule.csv"));
+  for (const std::string& name : list_tree(out)) EXPECT_EQ(name.rfind(".partial-", 0), std::string::npos) << name;
 }
 
 }  // namespace
