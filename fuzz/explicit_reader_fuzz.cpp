@@ -27,6 +27,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   sources.lab = &lab;
   sources.lab_name = "fuzz.lab";
   if (parts.size() > 2) sources.trew.emplace_back(&trew, "fuzz-energy.trew");
+  sources.max_memory_bytes = std::size_t{64} << 20;  // amplified inputs reach the cap
   tradeoff::fuzz::expect_only_input_errors(
       [&] { (void)tradeoff::exporters::read_explicit_model(sources); });
   return 0;
