@@ -29,8 +29,10 @@ inline std::string slurp(const std::string& path) {
   return ss.str();
 }
 
+// `binary`: another copy of `tradeoff` (one a test made readable to an unprivileged user).
 inline CliResult run_cli(const std::vector<std::string>& args, const std::string& scratch_dir,
-                         const std::function<void()>& child_setup = {}) {
+                         const std::function<void()>& child_setup = {},
+                         const std::string& binary = TRADEOFF_BINARY) {
   const std::string out_path = scratch_dir + "/.stdout", err_path = scratch_dir + "/.stderr";
   const pid_t pid = ::fork();
   if (pid == 0) {
@@ -40,7 +42,7 @@ inline CliResult run_cli(const std::vector<std::string>& args, const std::string
     ::dup2(e, 2);
     if (child_setup) child_setup();
     std::vector<char*> argv;
-    std::string bin = TRADEOFF_BINARY;
+    std::string bin = binary;
     argv.push_back(bin.data());
     std::vector<std::string> copy = args;
     for (auto& a : copy) argv.push_back(a.data());

@@ -1,6 +1,6 @@
 // The environment refusing: an output path under a regular file, a file size limit, a full disk,
 // a file system out of inodes and a read-only one (a small tmpfs in a private mount namespace,
-// where the system allows one), a thread limit. Each is exit 5 with the path and the system's
+// where the system allows one), a thread limit, a process limit. Each is exit 5 with the path and the system's
 // reason, and leaves the output directory as it was (or nothing at all), never a staging folder
 // or a temporary.
 #include <gtest/gtest.h>
@@ -8,6 +8,7 @@
 #include <signal.h>
 #include <sys/mount.h>
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <filesystem>
@@ -177,6 +178,35 @@ TEST(EnvironmentErrors, RefusedThreadsAreExit5NotATerminate) {
   EXPECT_EQ(r.exit_code, 5) << r.err;
   EXPECT_NE(r.err.find("worker threads"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("of 64"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("Resource temporarily unavailable"), std::string::npos) << r.err;
+  EXPECT_TRUE(list_tree(out).empty()) << "files left in a fresh output directory";
+}
+
+// The per-user process limit (RLIMIT_NPROC counts every thread of the user): `tradeoff` runs as
+// the unprivileged user nobody (root is exempt from the limit) with room for its main thread and
+// three more, and asks for eight worker threads. A copy of the binary and of the scenario in a
+// scratch folder open to nobody keep the build tree's permissions out of it.
+TEST(EnvironmentErrors, AProcessLimitIsExit5NotATerminate) {
+  if (::geteuid() != 0) {
+    GTEST_SKIP() << "needs root to run tradeoff as the user nobody under RLIMIT_NPROC";
+  }
+  ScratchDir scratch;
+  const std::string binary = scratch / "tradeoff", scenario = scratch / "tiny.yaml", out = scratch / "out";
+  std::filesystem::copy_file(TRADEOFF_BINARY, binary);
+  std::filesystem::copy_file(kTiny, scenario);
+  std::filesystem::permissions(scratch.path(), std::filesystem::perms::all);
+  const auto as_nobody = [] {
+    constexpr uid_t kNobody = 65534;
+    if (::setgid(kNobody) != 0 || ::setuid(kNobody) != 0) ::_exit(90);
+    struct rlimit nproc {4, 4};
+    if (::setrlimit(RLIMIT_NPROC, &nproc) != 0) ::_exit(91);
+  };
+  const auto r = run_cli({"abstract", scenario, "-o", out, "-N", "100", "-q", "--threads", "8"}, scratch.path(),
+                         as_nobody, binary);
+  ASSERT_NE(r.exit_code, 90) << "cannot become the user nobody";
+  EXPECT_EQ(r.exit_code, 5) << r.err;
+  EXPECT_NE(r.err.find("worker threads"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("of 8"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("Resource temporarily unavailable"), std::string::npos) << r.err;
   EXPECT_TRUE(list_tree(out).empty()) << "files left in a fresh output directory";
 }
