@@ -241,19 +241,7 @@ TriangularMdp read_mdp_json(const std::string& path) {
 }
 
 TriangularMdp read_mdp_json(const std::string& path, std::size_t max_memory_bytes) {
-  std::error_code ec;
-  const std::uintmax_t size = std::filesystem::file_size(path, ec);
-  auto mib = [](double bytes) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.1f", bytes / 1048576.0);
-    return std::string(text);
-  };
-  if (!ec && max_memory_bytes > 0 && size > max_memory_bytes / kMdpJsonBytesPerFileByte)
-    throw InputError(path, 0, "",
-                     "this " + mib(static_cast<double>(size)) + " MiB file needs about " +
-                         mib(static_cast<double>(size) * kMdpJsonBytesPerFileByte) + " MiB to read (" +
-                         std::to_string(kMdpJsonBytesPerFileByte) + " bytes per byte of file), above the memory cap of " +
-                         mib(static_cast<double>(max_memory_bytes)) + " MiB; expected a larger --max-memory");
+  check_json_file_memory(path, max_memory_bytes);
   return read_mdp_json(path);
 }
 

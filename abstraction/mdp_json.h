@@ -21,7 +21,7 @@ TriangularMdp read_mdp_json(const std::string& path);
 // Reading parses the whole document first: about kMdpJsonBytesPerFileByte bytes of memory per
 // byte of file (measured, docs/reliability.md). This overload refuses (InputError) a file whose
 // reading would need more than `max_memory_bytes`, before reading it.
-inline constexpr std::size_t kMdpJsonBytesPerFileByte = 40;
+inline constexpr std::size_t kMdpJsonBytesPerFileByte = 40;  // kJsonBytesPerFileByte of bounded_json.h
 TriangularMdp read_mdp_json(const std::string& path, std::size_t max_memory_bytes);
 
 }  // namespace tradeoff

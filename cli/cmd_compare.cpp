@@ -65,8 +65,8 @@ int run_compare(const std::vector<std::string>& args) {
     return read_mdp_json(json.string(), memory_cap);
   };
   const TriangularMdp mdp_a = load(dir_a), mdp_b = load(dir_b);
-  const FrontFile front_a = read_front_json((fs::path(dir_a) / "pareto.json").string());
-  const FrontFile front_b = read_front_json((fs::path(dir_b) / "pareto.json").string());
+  const FrontFile front_a = read_front_json((fs::path(dir_a) / "pareto.json").string(), memory_cap);
+  const FrontFile front_b = read_front_json((fs::path(dir_b) / "pareto.json").string(), memory_cap);
   const Comparison c = compare_designs(mdp_a, front_a, mdp_b, front_b, bounds);
 
   const fs::path out(staged.path());

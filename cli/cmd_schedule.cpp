@@ -55,6 +55,7 @@ std::vector<Objective> front_objectives(const std::string& out_dir, const std::s
   const fs::path pj = fs::path(out_dir) / "pareto.json";
   std::ifstream in(pj);
   if (in) {
+    check_json_file_memory(pj.string(), memory_cap_bytes(0));  // the default cap
     const nlohmann::json root = parse_bounded_json<nlohmann::json>(in, pj.string());
     if (!root.contains("objectives") || !root["objectives"].is_array())
       throw InputError(pj.string(), 0, "objectives", "expected an array of objective names");

@@ -6,6 +6,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
 #include <istream>
 #include <string>
 
@@ -16,6 +20,28 @@ namespace tradeoff {
 // Deepest nesting of arrays and objects accepted in an input JSON file. The tool's own files
 // need at most 7 levels (mdp.json: root, states, a state, choices, a choice, transitions, a pair).
 inline constexpr int kMaxJsonDepth = 32;
+
+// Parsing keeps the whole document: a hostile file of short values (`[0,0,...]`, `[{},{},...]`)
+// takes up to 31.7 bytes of memory per byte of file (measured, docs/reliability.md).
+inline constexpr std::size_t kJsonBytesPerFileByte = 40;
+
+// Throws InputError naming `path` if parsing it could need more than `max_memory_bytes`
+// (0: no cap), judged from its size before anything is read.
+inline void check_json_file_memory(const std::string& path, std::size_t max_memory_bytes) {
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (ec || max_memory_bytes == 0 || size <= max_memory_bytes / kJsonBytesPerFileByte) return;
+  auto mib = [](double bytes) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.1f", bytes / 1048576.0);
+    return std::string(text);
+  };
+  throw InputError(path, 0, "",
+                   "this " + mib(static_cast<double>(size)) + " MiB file needs about " +
+                       mib(static_cast<double>(size) * kJsonBytesPerFileByte) + " MiB to read (" +
+                       std::to_string(kJsonBytesPerFileByte) + " bytes per byte of file), above the memory cap of " +
+                       mib(static_cast<double>(max_memory_bytes)) + " MiB; expected a larger --max-memory");
+}
 
 // Parses `in` as Json (nlohmann::json or nlohmann::ordered_json). Throws InputError naming
 // `source` for a syntax error, a number out of range (1e999) or nesting deeper than kMaxJsonDepth.

@@ -200,6 +200,10 @@ Schedule read_schedule_csv(std::istream& in, const std::string& source_name) {
     if (std::abs(total - 1.0) > 1e-9)
       throw InputError(source_name, line_no, "row", "probabilities sum to " + std::to_string(total) + ", not 1");
     n = std::max(n, r.i);
+    if (rows.size() == kMaxScheduleRows)
+      throw InputError(source_name, line_no, "row",
+                       "more than " + std::to_string(kMaxScheduleRows) +
+                           " rows (the states of 2000 waypoints, the most a scenario has)");
     rows.push_back(r);
   }
   if (n < 1) throw InputError(source_name, line_no, "rows", "expected rows for i = 0..n with n >= 1");

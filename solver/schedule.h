@@ -6,6 +6,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -63,7 +64,10 @@ ObjectiveValues evaluate_schedule(const TriangularMdp& mdp, const Schedule& sche
 
 // schedule.csv: header "i,j,on,off,sbo,end", one row per (i, j) in order, probabilities with 17
 // significant digits. The reader checks the header, every row (ranges, duplicates, missing
-// rows, each distribution summing to 1 within 1e-9) and throws InputError with the line.
+// rows, each distribution summing to 1 within 1e-9) and throws InputError with the line. It
+// reads at most kMaxScheduleRows rows, the triangle of a scenario's most waypoints (2000), so
+// that what it keeps (about 50 bytes a row) stays near 100 MB whatever the file's size.
+inline constexpr std::size_t kMaxScheduleRows = std::size_t{2001} * 2002 / 2;
 void write_schedule_csv(const Schedule& schedule, std::ostream& out);
 void write_schedule_csv(const Schedule& schedule, const std::string& path);  // atomic
 Schedule read_schedule_csv(std::istream& in, const std::string& source_name);

@@ -105,9 +105,10 @@ std::string p4(double v) { return fmt::format("{:.4f}", v); }
 
 }  // namespace
 
-FrontFile read_front_json(const std::string& path) {
+FrontFile read_front_json(const std::string& path, std::size_t max_memory_bytes) {
   std::ifstream in(path);
   if (!in) throw InputError(path, 0, "", "cannot be read (run `tradeoff run` or `tradeoff pareto` first)");
+  check_json_file_memory(path, max_memory_bytes);
   const nlohmann::json root = parse_bounded_json<nlohmann::json>(in, path);
   FrontFile f;
   f.scenario_name = root.value("scenario_name", std::string());

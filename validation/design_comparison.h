@@ -4,6 +4,7 @@
 // design dominates at that bound, and how much of each front the other front dominates.
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
@@ -21,7 +22,8 @@ struct FrontFile {
   std::optional<ObjectiveValues> sigma_on, sigma_off;
 };
 // Throws InputError on a malformed file.
-FrontFile read_front_json(const std::string& path);
+// Refuses (InputError) a file whose parsing could need more than `max_memory_bytes` (0: no cap).
+FrontFile read_front_json(const std::string& path, std::size_t max_memory_bytes = 0);
 
 struct DurationBound {
   double duration_s = 0.0;

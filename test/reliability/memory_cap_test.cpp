@@ -45,6 +45,29 @@ TEST(MemoryCap, LargeMdpJsonIsRefusedBeforeParsing) {
   EXPECT_EQ(read.exit_code, 0) << read.err;
 }
 
+// pareto.json is read back by `compare` (and `schedule`) under the same rule as mdp.json.
+TEST(MemoryCap, LargeParetoJsonIsRefusedBeforeParsing) {
+  ScratchDir scratch;
+  const std::string a = scratch / "a", b = scratch / "b";
+  for (const std::string& out : {a, b})
+    ASSERT_EQ(run_cli({"run", kTiny, "-o", out, "-N", "100", "-R", "20", "-q", "--no-figures"}, scratch.path())
+                  .exit_code,
+              0);
+  std::string json = slurp(b + "/pareto.json");
+  json.insert(json.find('{') + 1, std::string(12 << 20, ' '));
+  std::ofstream(b + "/pareto.json", std::ios::binary | std::ios::trunc) << json;
+
+  const auto refused = run_cli({"compare", a, b, "-o", scratch / "cmp", "--no-figures", "--max-memory", "100"}, scratch.path());
+  EXPECT_EQ(refused.exit_code, 2) << refused.err;
+  EXPECT_NE(refused.err.find(b + "/pareto.json"), std::string::npos) << refused.err;
+  EXPECT_NE(refused.err.find("memory cap of 100.0 MiB"), std::string::npos) << refused.err;
+  EXPECT_LT(refused.max_rss_kib, 64 * 1024) << "the file was read before it was refused";
+  EXPECT_TRUE(list_tree(scratch / "cmp").empty());
+
+  const auto read = run_cli({"compare", a, b, "-o", scratch / "cmp", "--no-figures", "--max-memory", "1000"}, scratch.path());
+  EXPECT_EQ(read.exit_code, 0) << read.err;
+}
+
 // The largest workspace the loader accepts (10^6 m^2): at the default 2 cm cells its collision
 // map alone would be 2.5 * 10^9 bytes; it is built from coarser cells instead, and the whole
 // abstraction stays far below the cap.

@@ -94,6 +94,34 @@ TEST(Schedule, CsvReaderRejectsBadFiles) {
   }
 }
 
+// A file of more rows than the largest scenario's triangle is refused at the first row beyond,
+// before the reader keeps more; one row fewer is read through (and then refused for its
+// duplicates, a later check).
+TEST(Schedule, CsvReaderStopsAtTheRowLimit) {
+  const std::string row = "0,0,1,0,0,0\n";
+  auto text_of = [&](std::size_t rows) {
+    std::string text = "i,j,on,off,sbo,end\n";
+    text.reserve(text.size() + rows * row.size());
+    for (std::size_t k = 0; k < rows; ++k) text += row;
+    return text;
+  };
+  auto error_of = [](const std::string& text) {
+    std::stringstream in(text);
+    try {
+      read_schedule_csv(in, "huge.csv");
+    } catch (const InputError& e) {
+      return std::make_pair(e.line(), std::string(e.what()));
+    }
+    return std::make_pair(0, std::string("(read)"));
+  };
+  const auto [line, what] = error_of(text_of(kMaxScheduleRows + 1));
+  EXPECT_EQ(line, static_cast<int>(kMaxScheduleRows) + 2) << what;  // the header is line 1
+  EXPECT_NE(what.find("more than 2003001 rows"), std::string::npos) << what;
+  const auto [line_below, what_below] = error_of(text_of(kMaxScheduleRows));
+  EXPECT_EQ(what_below.find("more than"), std::string::npos) << what_below;
+  EXPECT_NE(what_below.find("n >= 1"), std::string::npos) << what_below;  // all rows at i = 0
+}
+
 TEST(Schedule, RejectsActionsTheMdpDoesNotOffer) {
   RandomTriangularOptions o;
   o.waypoints = 3;
