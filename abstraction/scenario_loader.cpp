@@ -381,6 +381,10 @@ Scenario Loader::load(const YAML::Node& root) const {
 }  // namespace
 
 Scenario load_scenario_text(const std::string& text, const std::string& source_name) {
+  // The same limit as for a file: text from elsewhere (a test, a fuzzer) takes no other path.
+  if (text.size() > kMaxScenarioBytes)
+    throw InputError(source_name, 0, "", "larger than " + std::to_string(kMaxScenarioBytes >> 20) +
+                                             " MiB; expected a scenario YAML file of at most 1 MiB");
   YAML::Node root;
   try {
     root = YAML::Load(text);

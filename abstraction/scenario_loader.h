@@ -18,7 +18,8 @@ inline constexpr std::size_t kMaxWorkspaceVertices = 2000;
 // Refuses a path that is not a regular file (a directory, /dev/zero, a pipe) or is larger than
 // kMaxScenarioBytes before reading it.
 Scenario load_scenario(const std::string& path);
-// For tests and fuzzing: parse YAML text; `source_name` is used in error messages.
+// For tests and fuzzing: parse YAML text (at most kMaxScenarioBytes, like a file); `source_name`
+// is used in error messages.
 Scenario load_scenario_text(const std::string& yaml_text, const std::string& source_name);
 
 }  // namespace tradeoff

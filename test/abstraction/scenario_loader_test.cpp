@@ -107,6 +107,23 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"syntax_error", {{"waypoints", "[[2.0, 1.6], [3.0, 2.4"}}, "", "YAML syntax error", 0}),
     [](const ::testing::TestParamInfo<BadCase>& info) { return info.param.name; });
 
+// The size limit holds for text as for files (a fuzzer's amplified 20 MB scenario took 20 s in the
+// YAML parser before): a valid scenario padded by a comment to one byte over 1 MiB is refused.
+TEST(ScenarioLoader, TextAboveTheSizeLimitIsRefusedBeforeParsing) {
+  const std::string yaml = scenario_yaml();
+  EXPECT_NO_THROW(load_scenario_text(yaml, "s.yaml"));
+  std::string padded = yaml + "# ";
+  padded.resize(kMaxScenarioBytes + 1, 'x');
+  try {
+    load_scenario_text(padded, "s.yaml");
+    ADD_FAILURE() << "a text above the limit was parsed";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("larger than 1 MiB"), std::string::npos) << e.what();
+  }
+  padded.resize(kMaxScenarioBytes);
+  EXPECT_NO_THROW(load_scenario_text(padded, "s.yaml"));
+}
+
 TEST(ScenarioLoader, MissingFileIsAnInputError) {
   EXPECT_THROW(load_scenario("/nonexistent/scenario.yaml"), InputError);
 }
