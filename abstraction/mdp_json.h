@@ -18,10 +18,9 @@ void write_mdp_json(const TriangularMdp& mdp, const std::string& path);  // atom
 TriangularMdp read_mdp_json(std::istream& in, const std::string& source_name);
 TriangularMdp read_mdp_json(const std::string& path);
 
-// Reading parses the whole document first: about kMdpJsonBytesPerFileByte bytes of memory per
-// byte of file (measured, docs/reliability.md). This overload refuses (InputError) a file whose
-// reading would need more than `max_memory_bytes`, before reading it.
-inline constexpr std::size_t kMdpJsonBytesPerFileByte = 40;  // kJsonBytesPerFileByte of bounded_json.h
+// Reading parses the whole document first: about kJsonBytesPerFileByte (common/bounded_json.h)
+// bytes of memory per byte of file. This overload refuses (InputError) a file whose reading
+// would need more than `max_memory_bytes`, before reading it.
 TriangularMdp read_mdp_json(const std::string& path, std::size_t max_memory_bytes);
 
 }  // namespace tradeoff

@@ -414,10 +414,7 @@ Scenario load_scenario(const std::string& path) {
   std::string text(kMaxScenarioBytes + 1, '\0');
   in.read(text.data(), static_cast<std::streamsize>(text.size()));
   text.resize(static_cast<std::size_t>(in.gcount()));
-  if (text.size() > kMaxScenarioBytes)
-    throw InputError(path, 0, "", "larger than " + std::to_string(kMaxScenarioBytes >> 20) +
-                                      " MiB; expected a scenario YAML file of at most 1 MiB");
-  return load_scenario_text(text, path);
+  return load_scenario_text(text, path);  // refuses the one byte over the limit
 }
 
 }  // namespace tradeoff
