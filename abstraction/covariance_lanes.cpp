@@ -1,4 +1,4 @@
-// Compiled with the particle kernel's flags (fast-math, AVX2/FMA where the host has them; see
+// Compiled with the particle kernel's flags, once per instruction set (see
 // abstraction/CMakeLists.txt). Every lane's arithmetic is its own, so results do not depend on
 // the lane layout. The 4x4 algebra is written out: with F = I + dt df/dx of the unicycle only
 // rows 0 and 1 of F differ from I, and the Cholesky factor of P + sigma^2 I gives both the gain
@@ -9,6 +9,7 @@
 #include <cmath>
 
 namespace tradeoff {
+namespace TRADEOFF_KERNEL_NS {
 namespace {
 
 constexpr int E00 = cov_entry(0, 0), E01 = cov_entry(0, 1), E02 = cov_entry(0, 2), E03 = cov_entry(0, 3),
@@ -25,16 +26,15 @@ struct CovEntries {
 
 }  // namespace
 
-void predict_covariance_lanes(std::size_t n, const double* __restrict e2, const double* __restrict e3,
-                              CovLanes p, const double* __restrict run, double dt_s, double q) {
+void predict_covariance_lanes(std::size_t n, const double* __restrict e2, const double* __restrict cos_e3,
+                              const double* __restrict sin_e3, CovLanes p, const double* __restrict run,
+                              double dt_s, double q) {
   const CovEntries P(p);
   // The entry pointers come from an array, where GCC does not trust __restrict: ivdep says the
   // lanes' arrays do not overlap.
 #pragma GCC ivdep
   for (std::size_t l = 0; l < n; ++l) {
-    double c, s;
-    cos_sin(e3[l], c, s);
-    const double v = e2[l], m = run[l];
+    const double c = cos_e3[l], s = sin_e3[l], v = e2[l], m = run[l];
     // F rows 0 and 1: [1, 0, a, b] and [0, 1, f, g].
     const double a = c * dt_s, b = -v * s * dt_s, f = s * dt_s, g = v * c * dt_s;
     // Rows 0 and 1 of F P.
@@ -177,4 +177,5 @@ std::size_t trigger_lanes(std::size_t n, const double* __restrict xh0, const dou
   return stopped;
 }
 
+}  // namespace TRADEOFF_KERNEL_NS
 }  // namespace tradeoff

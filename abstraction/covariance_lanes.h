@@ -9,15 +9,22 @@
 
 #include "abstraction/belief_particles.h"
 
+// Compiled once per instruction set, into the namespace TRADEOFF_KERNEL_NS names (see
+// abstraction/CMakeLists.txt); everything else, the tests included, sees the generic build.
+#ifndef TRADEOFF_KERNEL_NS
+#define TRADEOFF_KERNEL_NS kernel_generic
+#endif
+
 namespace tradeoff {
+namespace TRADEOFF_KERNEL_NS {
 
 // Pointers to the lanes' covariance entries, indexed by cov_entry(r, c).
 using CovLanes = double* const*;
 
 // P <- F P F^T + q I for every running lane, with F = I + dt df/dx at the lane's estimate
-// (speed e2 = x_hat[2], heading e3 = x_hat[3]); q = sigma_w^2 dt.
-void predict_covariance_lanes(std::size_t n, const double* e2, const double* e3, CovLanes p,
-                              const double* run, double dt_s, double q);
+// (speed e2 = x_hat[2], heading x_hat[3] given by its cosine and sine); q = sigma_w^2 dt.
+void predict_covariance_lanes(std::size_t n, const double* e2, const double* cos_e3, const double* sin_e3,
+                              CovLanes p, const double* run, double dt_s, double q);
 
 // P <- F P F^T + q I on the top-left 2x2 block for every running lane (the linear robot: F is
 // the same for every state).
@@ -37,4 +44,6 @@ std::size_t trigger_lanes(std::size_t n, const double* xh0, const double* xh1, C
                           const double* run, const Cov& q_target, double eps_var, double wx,
                           double wy, double eps2, unsigned char* stop);
 
+}  // namespace TRADEOFF_KERNEL_NS
+using namespace TRADEOFF_KERNEL_NS;
 }  // namespace tradeoff

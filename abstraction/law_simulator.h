@@ -10,6 +10,7 @@
 
 #include "abstraction/belief_particles.h"
 #include "abstraction/collision_map.h"
+#include "abstraction/kernel_isa.h"
 #include "abstraction/random_stream.h"
 #include "abstraction/robot_dynamics.h"
 
@@ -78,9 +79,14 @@ class LawSimulator {
   const CollisionMap& collision() const { return coll_; }
   const SensorTiming& sensors() const { return sensors_; }
   int timeout_steps() const { return timeout_steps_; }
+  double eps_mean_m() const { return eps_mean_m_; }
+  double eps_var() const { return eps_var_; }
+  // The instruction set the kernel runs with: selected_kernel_isa() when constructed. Every
+  // instruction set gives the same results (test/abstraction/kernel_isa_test.cpp).
+  KernelIsa kernel_isa() const { return isa_; }
 
  private:
-  // run() for at most kTileParticles particles: the whole law for one tile of lanes.
+  // run() for at most kTileParticles particles, by the kernel built for isa_.
   std::uint64_t run_tile(BeliefParticles& b, const LawPhase& phase, const RandomStream& process_noise,
                          const RandomStream& measurement_noise, std::uint64_t& step_counter,
                          std::vector<std::uint32_t>& active, ParticleLedger& ledger, std::uint64_t* timeouts,
@@ -91,6 +97,7 @@ class LawSimulator {
   SensorTiming sensors_;
   double eps_mean_m_, eps_var_;
   int timeout_steps_;
+  KernelIsa isa_;
 };
 
 }  // namespace tradeoff

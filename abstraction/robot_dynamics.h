@@ -57,14 +57,21 @@ class RobotDynamics {
   // The same with the model fixed at compile time: branch-free, so particle loops vectorize.
   template <RobotModel M>
   void control_t(const double* xh, double wx, double wy, double* u) const {
+    double c = 0.0, s = 0.0;
+    if constexpr (M != RobotModel::linear2d) cos_sin(xh[3], c, s);
+    control_cs<M>(xh, c, s, wx, wy, u);
+  }
+
+  // The same with cos and sin of the estimate's heading xh[3] given (ignored by linear2d): the
+  // particle kernel takes them from one vector sincos shared with the covariance prediction.
+  template <RobotModel M>
+  void control_cs(const double* xh, double c, double s, double wx, double wy, double* u) const {
     if constexpr (M == RobotModel::linear2d) {
       // u = -K (x_hat - x~) - A x~, the feed-forward making x~ an equilibrium.
       const double e0 = xh[0] - wx, e1 = xh[1] - wy;
       u[0] = -(k_lqr_(0, 0) * e0 + k_lqr_(0, 1) * e1) - (a_(0, 0) * wx + a_(0, 1) * wy);
       u[1] = -(k_lqr_(1, 0) * e0 + k_lqr_(1, 1) * e1) - (a_(1, 0) * wx + a_(1, 1) * wy);
     } else {
-      double c, s;
-      cos_sin(xh[3], c, s);
       const double v = xh[2];
       // eq. (controller): DFL with an outer linear law, dividing by max(v, v_min).
       const double ub1 = k1_ * (wx - xh[0]) - k2_ * v * c;
@@ -81,14 +88,20 @@ class RobotDynamics {
 
   template <RobotModel M>
   void step_t(double* x, const double* u, const double* xi, double noise_scale) const {
+    double c = 0.0, s = 0.0;
+    if constexpr (M != RobotModel::linear2d) cos_sin(x[3], c, s);
+    step_cs<M>(x, c, s, u, xi, noise_scale);
+  }
+
+  // The same with cos and sin of the heading x[3] given (ignored by linear2d).
+  template <RobotModel M>
+  void step_cs(double* x, double c, double s, const double* u, const double* xi, double noise_scale) const {
     if constexpr (M == RobotModel::linear2d) {
       const double f0 = a_(0, 0) * x[0] + a_(0, 1) * x[1] + u[0];
       const double f1 = a_(1, 0) * x[0] + a_(1, 1) * x[1] + u[1];
       x[0] += f0 * dt_ + noise_scale * xi[0];
       x[1] += f1 * dt_ + noise_scale * xi[1];
     } else {
-      double c, s;
-      cos_sin(x[3], c, s);
       const double v = x[2];
       x[0] += v * c * dt_ + noise_scale * xi[0];
       x[1] += v * s * dt_ + noise_scale * xi[1];

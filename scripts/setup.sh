@@ -6,7 +6,7 @@ cd "$(dirname "$0")/.."
 
 packages=(g++ cmake ninja-build make pkg-config
   libeigen3-dev libboost-program-options-dev libyaml-cpp-dev nlohmann-json3-dev libfmt-dev
-  libqhull-dev libglpk-dev librandom123-dev libgtest-dev libgmock-dev libbenchmark-dev
+  libqhull-dev libglpk-dev librandom123-dev libsleef-dev libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox)
 
 missing=()

@@ -9,3 +9,13 @@ tradeoff_test(robot_dynamics_test robot_dynamics_test.cpp tradeoff_abstraction)
 tradeoff_test(covariance_lanes_test covariance_lanes_test.cpp tradeoff_abstraction)
 tradeoff_test(law_simulator_test law_simulator_test.cpp tradeoff_abstraction)
 tradeoff_test(nominal_chain_test nominal_chain_test.cpp tradeoff_abstraction)
+tradeoff_test(kernel_isa_test kernel_isa_test.cpp tradeoff_abstraction)
+
+# The kernel is compiled once per instruction set: if one of those builds emitted an out-of-line
+# copy of an inline function (a weak symbol), the linker could keep that copy for the whole
+# program, and a CPU without the instruction set would fault in code that is not the kernel.
+foreach(isa IN LISTS TRADEOFF_KERNEL_ISAS)
+  add_test(NAME kernel_objects_share_no_code_${isa}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kernel_objects_share_no_code.sh $<TARGET_OBJECTS:tradeoff_kernel_${isa}>
+    COMMAND_EXPAND_LISTS)
+endforeach()

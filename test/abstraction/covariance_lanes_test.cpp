@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <random>
 
 #include "abstraction/kalman_filter.h"
@@ -84,8 +86,13 @@ TEST(CovarianceLanes, PredictionIsFPFtPlusQAtEachLanesOwnEstimate) {
   }();
   L.run[5] = 0.0;  // a frozen lane keeps its covariance
   auto p = L.ptrs();
-  predict_covariance_lanes(L.n, L.xh[2].data(), L.xh[3].data(), p.data(), L.run.data(), dyn.dt_s(),
-                           dyn.process_covariance()(0, 0));
+  std::vector<double> cos_e3(L.n), sin_e3(L.n);
+  for (std::size_t l = 0; l < L.n; ++l) {
+    cos_e3[l] = std::cos(L.xh[3][l]);
+    sin_e3[l] = std::sin(L.xh[3][l]);
+  }
+  predict_covariance_lanes(L.n, L.xh[2].data(), cos_e3.data(), sin_e3.data(), p.data(), L.run.data(),
+                           dyn.dt_s(), dyn.process_covariance()(0, 0));
   for (std::size_t l = 0; l < L.n; ++l) {
     Cov expected = before[l];
     if (l != 5) {

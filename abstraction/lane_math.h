@@ -1,0 +1,61 @@
+// cos, sin and log over the particle kernel's lanes. In the kernel's AVX2 and AVX-512 builds they
+// are SLEEF's deterministic functions (finz: FMA, the same bits whatever the vector width), so
+// both builds give identical particles and one sincos serves both; the baseline build lets GCC
+// call libmvec. Included only by the kernel's files, whose every function has internal linkage.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+
+#if defined(__AVX2__) && defined(__FMA__)
+#include <immintrin.h>
+#include <sleef.h>
+#define TRADEOFF_LANE_MATH_SLEEF 1
+#endif
+
+#ifndef TRADEOFF_KERNEL_NS
+#error "lane_math.h belongs to the particle kernel's builds (TRADEOFF_KERNEL_NS)"
+#endif
+
+namespace tradeoff {
+namespace TRADEOFF_KERNEL_NS {
+namespace {
+
+// c[l] = cos x[l] and s[l] = sin x[l] for l < n; n is a multiple of 8 (the lanes are padded).
+inline void sincos_lanes(std::size_t n, const double* __restrict x, double* __restrict c,
+                         double* __restrict s) {
+#if defined(__AVX512F__)
+  for (std::size_t l = 0; l < n; l += 8) {
+    const Sleef___m512d_2 r = Sleef_finz_sincosd8_u35avx512f(_mm512_loadu_pd(x + l));
+    _mm512_storeu_pd(s + l, r.x);  // SLEEF's sincos returns the sine first
+    _mm512_storeu_pd(c + l, r.y);
+  }
+#elif defined(TRADEOFF_LANE_MATH_SLEEF)
+  for (std::size_t l = 0; l < n; l += 4) {
+    const Sleef___m256d_2 r = Sleef_finz_sincosd4_u35avx2(_mm256_loadu_pd(x + l));
+    _mm256_storeu_pd(s + l, r.x);
+    _mm256_storeu_pd(c + l, r.y);
+  }
+#else
+  // The sine as a shifted cosine: GCC fuses sin+cos into sincos, which libmvec cannot vectorize.
+  for (std::size_t l = 0; l < n; ++l) {
+    c[l] = std::cos(x[l]);
+    s[l] = std::cos(x[l] - 1.5707963267948966192313216916398);
+  }
+#endif
+}
+
+// y[l] = log x[l] for l < n; n a multiple of 8.
+inline void log_lanes(std::size_t n, const double* __restrict x, double* __restrict y) {
+#if defined(__AVX512F__)
+  for (std::size_t l = 0; l < n; l += 8) _mm512_storeu_pd(y + l, Sleef_finz_logd8_u10avx512f(_mm512_loadu_pd(x + l)));
+#elif defined(TRADEOFF_LANE_MATH_SLEEF)
+  for (std::size_t l = 0; l < n; l += 4) _mm256_storeu_pd(y + l, Sleef_finz_logd4_u10avx2(_mm256_loadu_pd(x + l)));
+#else
+  for (std::size_t l = 0; l < n; ++l) y[l] = std::log(x[l]);
+#endif
+}
+
+}  // namespace
+}  // namespace TRADEOFF_KERNEL_NS
+}  // namespace tradeoff

@@ -1,0 +1,449 @@
+// The particle kernel, compiled once per instruction set (see abstraction/CMakeLists.txt) into
+// its own namespace; abstraction/law_simulator.cpp picks one at runtime. Particles run in
+// "lanes": contiguous structure-of-arrays copies of the running particles, padded to a multiple
+// of kLaneBlock, so that the per-step loops (random numbers, Box-Muller, dynamics, filter update)
+// vectorize. A particle's arithmetic never depends on its lane, and its random numbers are keyed
+// by its slot, so results are the same whatever the lane layout, compaction or thread count.
+// Compiled with -ffast-math so that GCC can call the vector versions of cos and log (libmvec).
+// Everything here but run_law_tile has internal linkage, and every inline function it uses must
+// be inlined: an out-of-line copy would be shared with files built for a lesser instruction set
+// (the test kernel_objects_share_no_code checks it).
+#include "abstraction/law_kernel.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "abstraction/covariance_lanes.h"
+#include "abstraction/kalman_filter.h"
+#include "abstraction/lane_math.h"
+
+namespace tradeoff {
+namespace TRADEOFF_KERNEL_NS {
+namespace {
+
+constexpr std::size_t kLaneBlock = 8;
+struct Lanes {
+  std::size_t count = 0;  // padded size
+  std::array<std::vector<double>, kMaxStateDim> x, xh, noise;
+  std::array<std::vector<double>, kCovEntries> p;  // per-particle covariance (empty when shared)
+  std::vector<unsigned char> stop;                 // the trigger's verdict per lane
+  std::vector<double> running;          // 1.0 while the particle runs this law, else 0.0
+  std::vector<std::uint32_t> slot;      // particle slot in the belief (keys the random streams)
+  std::vector<std::uint32_t> steps;     // steps run in this law
+  std::vector<std::uint8_t> collided;
+  std::array<std::vector<std::uint32_t>, 4> raw;  // Philox output words
+  // cos and sin of the true heading x[3] and of the estimate's xh[3] (unicycle and rover).
+  std::vector<double> cos_x, sin_x, cos_e, sin_e;
+  std::array<std::vector<double>, 5> scratch;  // Box-Muller's intermediate arrays
+
+  void resize(std::size_t n, bool per_particle_covariance) {
+    count = n;
+    for (auto& e : p) e.assign(per_particle_covariance ? n : 0, 0.0);
+    stop.assign(n, 0);
+    for (int d = 0; d < kMaxStateDim; ++d) {
+      x[d].assign(n, 0.0);
+      xh[d].assign(n, 0.0);
+      noise[d].assign(n, 0.0);
+    }
+    running.assign(n, 0.0);
+    slot.assign(n, 0);
+    steps.assign(n, 0);
+    collided.assign(n, 0);
+    for (auto& r : raw) r.assign(n, 0);
+    for (auto* v : {&cos_x, &sin_x, &cos_e, &sin_e}) v->assign(n, 0.0);
+    for (auto& v : scratch) v.assign(n, 0.0);
+  }
+};
+
+std::size_t padded(std::size_t n) { return (n + kLaneBlock - 1) / kLaneBlock * kLaneBlock; }
+
+// Box-Muller (abstraction/random_stream.h) of the word pairs (a[l], b[l]) into two standard
+// normals per lane, in passes so that the logarithm and the sine and cosine are vector calls.
+void box_muller_lanes(Lanes& L, const std::uint32_t* __restrict a, const std::uint32_t* __restrict b,
+                      double* __restrict z0, double* __restrict z1) {
+  constexpr double kTwoPi = 6.283185307179586476925286766559;
+  constexpr double kScale = 1.0 / 4294967296.0;
+  const std::size_t n = L.count;
+  double* __restrict u = L.scratch[0].data();
+  double* __restrict angle = L.scratch[1].data();
+  double* __restrict log_u = L.scratch[2].data();
+  double* __restrict c = L.scratch[3].data();
+  double* __restrict s = L.scratch[4].data();
+  for (std::size_t l = 0; l < n; ++l) {
+    u[l] = (static_cast<double>(a[l]) + 0.5) * kScale;  // in (0, 1): the log is finite
+    angle[l] = kTwoPi * (static_cast<double>(b[l]) + 0.5) * kScale;
+  }
+  log_lanes(n, u, log_u);
+  sincos_lanes(n, angle, c, s);
+  for (std::size_t l = 0; l < n; ++l) {
+    const double r = std::sqrt(-2.0 * log_u[l]);
+    z0[l] = r * c[l];
+    z1[l] = r * s[l];
+  }
+}
+
+// noise[d][l] = standard normals for (slot[l] + offset, step) of `stream`, all lanes at once;
+// only noise[0..1] when `dim` is 2 (the other two would be multiplied by zero).
+void draw_normals(Lanes& L, const RandomStream& stream, std::uint32_t step, std::uint32_t offset, int dim) {
+  const std::size_t n = L.count;
+  const auto key = stream.key();
+  const std::uint32_t w2 = stream.word2(), w3 = stream.word3();
+  const std::uint32_t* __restrict slot = L.slot.data();
+  std::uint32_t* __restrict r0 = L.raw[0].data();
+  std::uint32_t* __restrict r1 = L.raw[1].data();
+  std::uint32_t* __restrict r2 = L.raw[2].data();
+  std::uint32_t* __restrict r3 = L.raw[3].data();
+  for (std::size_t l = 0; l < n; ++l) {
+    const RandomStream::Philox::ctr_type ctr = {{slot[l] + offset, step, w2, w3}};
+    const auto r = RandomStream::Philox()(ctr, key);
+    r0[l] = r.v[0];
+    r1[l] = r.v[1];
+    r2[l] = r.v[2];
+    r3[l] = r.v[3];
+  }
+  if (dim <= 2) {
+    box_muller_lanes(L, r0, r1, L.noise[0].data(), L.noise[1].data());
+    return;
+  }
+  box_muller_lanes(L, r0, r1, L.noise[0].data(), L.noise[1].data());
+  box_muller_lanes(L, r2, r3, L.noise[2].data(), L.noise[3].data());
+}
+
+// One integration step of the true closed loop for every lane (masked by `running`).
+// The loops take their arrays as restrict parameters: that is what lets GCC vectorize them.
+__attribute__((noinline)) void step_linear(std::size_t n, double* __restrict x0, double* __restrict x1,
+                                           double* __restrict e0, double* __restrict e1,
+                                           const double* __restrict z0, const double* __restrict z1,
+                                           const double* __restrict run, const RobotDynamics& dyn_in,
+                                           double wx, double wy) {
+  constexpr RobotModel M = RobotModel::linear2d;
+  const RobotDynamics dyn = dyn_in;  // a local copy: its parameters cannot alias the lanes
+  const double noise = dyn.process_noise_scale();
+  const double zero[4] = {0, 0, 0, 0};
+  for (std::size_t l = 0; l < n; ++l) {
+    double xs[2] = {x0[l], x1[l]}, xe[2] = {e0[l], e1[l]}, u[2];
+    const double xi[2] = {z0[l], z1[l]};
+    dyn.control_t<M>(xe, wx, wy, u);
+    dyn.step_t<M>(xs, u, xi, noise);
+    dyn.step_t<M>(xe, u, zero, 0.0);
+    const double m = run[l];
+    x0[l] += m * (xs[0] - x0[l]);
+    x1[l] += m * (xs[1] - x1[l]);
+    e0[l] += m * (xe[0] - e0[l]);
+    e1[l] += m * (xe[1] - e1[l]);
+  }
+}
+
+template <RobotModel M>
+__attribute__((noinline)) void step_unicycle(std::size_t n, double* __restrict x0, double* __restrict x1,
+                                             double* __restrict x2, double* __restrict x3,
+                                             double* __restrict e0, double* __restrict e1,
+                                             double* __restrict e2, double* __restrict e3,
+                                             const double* __restrict z0, const double* __restrict z1,
+                                             const double* __restrict z2, const double* __restrict z3,
+                                             const double* __restrict cx, const double* __restrict sx,
+                                             const double* __restrict ce, const double* __restrict se,
+                                             const double* __restrict run, const RobotDynamics& dyn_in,
+                                             double wx, double wy) {
+  const RobotDynamics dyn = dyn_in;
+  const double noise = dyn.process_noise_scale();
+  const double zero[4] = {0, 0, 0, 0};
+  for (std::size_t l = 0; l < n; ++l) {
+    double xs[4] = {x0[l], x1[l], x2[l], x3[l]}, xe[4] = {e0[l], e1[l], e2[l], e3[l]}, u[4];
+    const double xi[4] = {z0[l], z1[l], z2[l], z3[l]};
+    dyn.control_cs<M>(xe, ce[l], se[l], wx, wy, u);
+    dyn.step_cs<M>(xs, cx[l], sx[l], u, xi, noise);
+    dyn.step_cs<M>(xe, ce[l], se[l], u, zero, 0.0);
+    const double m = run[l];
+    x0[l] += m * (xs[0] - x0[l]);
+    x1[l] += m * (xs[1] - x1[l]);
+    x2[l] += m * (xs[2] - x2[l]);
+    x3[l] += m * (xs[3] - x3[l]);
+    e0[l] += m * (xe[0] - e0[l]);
+    e1[l] += m * (xe[1] - e1[l]);
+    e2[l] += m * (xe[2] - e2[l]);
+    e3[l] += m * (xe[3] - e3[l]);
+  }
+}
+
+// cos_e and sin_e must hold the estimate's heading (heading_lanes) when the model has one.
+void step_lanes(Lanes& L, const RobotDynamics& dyn, double wx, double wy) {
+  if (dyn.model() != RobotModel::linear2d) sincos_lanes(L.count, L.x[3].data(), L.cos_x.data(), L.sin_x.data());
+  switch (dyn.model()) {
+    case RobotModel::linear2d:
+      return step_linear(L.count, L.x[0].data(), L.x[1].data(), L.xh[0].data(), L.xh[1].data(),
+                         L.noise[0].data(), L.noise[1].data(), L.running.data(), dyn, wx, wy);
+    case RobotModel::unicycle:
+      return step_unicycle<RobotModel::unicycle>(
+          L.count, L.x[0].data(), L.x[1].data(), L.x[2].data(), L.x[3].data(), L.xh[0].data(),
+          L.xh[1].data(), L.xh[2].data(), L.xh[3].data(), L.noise[0].data(), L.noise[1].data(),
+          L.noise[2].data(), L.noise[3].data(), L.cos_x.data(), L.sin_x.data(), L.cos_e.data(), L.sin_e.data(),
+          L.running.data(), dyn, wx, wy);
+    case RobotModel::rover:
+      return step_unicycle<RobotModel::rover>(
+          L.count, L.x[0].data(), L.x[1].data(), L.x[2].data(), L.x[3].data(), L.xh[0].data(),
+          L.xh[1].data(), L.xh[2].data(), L.xh[3].data(), L.noise[0].data(), L.noise[1].data(),
+          L.noise[2].data(), L.noise[3].data(), L.cos_x.data(), L.sin_x.data(), L.cos_e.data(), L.sin_e.data(),
+          L.running.data(), dyn, wx, wy);
+  }
+}
+
+// x_hat += K (x + sigma * xi - x_hat) for every running lane; H = I.
+template <int D>
+__attribute__((noinline)) void measure(std::size_t n, double* const* __restrict e_in,
+                                       const double* const* __restrict x_in,
+                                       const double* const* __restrict z_in,
+                                       const double* __restrict run, const double (&k)[4][4],
+                                       double sigma) {
+  double* __restrict e0 = e_in[0];
+  double* __restrict e1 = e_in[1];
+  double* __restrict e2 = e_in[D > 2 ? 2 : 0];
+  double* __restrict e3 = e_in[D > 2 ? 3 : 0];
+  const double* __restrict x0 = x_in[0];
+  const double* __restrict x1 = x_in[1];
+  const double* __restrict x2 = x_in[D > 2 ? 2 : 0];
+  const double* __restrict x3 = x_in[D > 2 ? 3 : 0];
+  const double* __restrict z0 = z_in[0];
+  const double* __restrict z1 = z_in[1];
+  const double* __restrict z2 = z_in[D > 2 ? 2 : 0];
+  const double* __restrict z3 = z_in[D > 2 ? 3 : 0];
+  double kk[4][4];
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) kk[r][c] = k[r][c];
+  for (std::size_t l = 0; l < n; ++l) {
+    const double m = run[l];
+    const double i0 = x0[l] + sigma * z0[l] - e0[l], i1 = x1[l] + sigma * z1[l] - e1[l];
+    if constexpr (D == 2) {
+      e0[l] += m * (kk[0][0] * i0 + kk[0][1] * i1);
+      e1[l] += m * (kk[1][0] * i0 + kk[1][1] * i1);
+    } else {
+      const double i2 = x2[l] + sigma * z2[l] - e2[l], i3 = x3[l] + sigma * z3[l] - e3[l];
+      e0[l] += m * (kk[0][0] * i0 + kk[0][1] * i1 + kk[0][2] * i2 + kk[0][3] * i3);
+      e1[l] += m * (kk[1][0] * i0 + kk[1][1] * i1 + kk[1][2] * i2 + kk[1][3] * i3);
+      e2[l] += m * (kk[2][0] * i0 + kk[2][1] * i1 + kk[2][2] * i2 + kk[2][3] * i3);
+      e3[l] += m * (kk[3][0] * i0 + kk[3][1] * i1 + kk[3][2] * i2 + kk[3][3] * i3);
+    }
+  }
+}
+
+// The same measurement with each lane's own covariance and gain (the extended filter, dim 4).
+void measure_lanes_own_covariance(Lanes& L, double* const* p, double sigma) {
+  double* e[4] = {L.xh[0].data(), L.xh[1].data(), L.xh[2].data(), L.xh[3].data()};
+  const double* x[4] = {L.x[0].data(), L.x[1].data(), L.x[2].data(), L.x[3].data()};
+  const double* z[4] = {L.noise[0].data(), L.noise[1].data(), L.noise[2].data(), L.noise[3].data()};
+  update_covariance_lanes(L.count, e, x, z, p, L.running.data(), sigma);
+}
+
+void measure_lanes(Lanes& L, int dim, const Cov& K, double sigma) {
+  double k[4][4] = {};
+  for (int r = 0; r < dim; ++r)
+    for (int c = 0; c < dim; ++c) k[r][c] = K(r, c);
+  double* e[4] = {L.xh[0].data(), L.xh[1].data(), L.xh[2].data(), L.xh[3].data()};
+  const double* x[4] = {L.x[0].data(), L.x[1].data(), L.x[2].data(), L.x[3].data()};
+  const double* z[4] = {L.noise[0].data(), L.noise[1].data(), L.noise[2].data(), L.noise[3].data()};
+  if (dim == 2)
+    measure<2>(L.count, e, x, z, L.running.data(), k, sigma);
+  else
+    measure<4>(L.count, e, x, z, L.running.data(), k, sigma);
+}
+
+}  // namespace
+
+std::uint64_t run_law_tile(const LawSimulator& sim, BeliefParticles& b, const LawPhase& phase,
+                           const RandomStream& process_noise, const RandomStream& measurement_noise,
+                           std::uint64_t& step_counter, std::vector<std::uint32_t>& active,
+                           ParticleLedger& ledger, std::uint64_t* timeouts, StepObserver* observer) {
+  const RobotDynamics& dyn = sim.dynamics();
+  const CollisionMap& coll = sim.collision();
+  const SensorTiming& sensors = sim.sensors();
+  const double eps_mean_m = sim.eps_mean_m(), eps_var = sim.eps_var();
+  const int timeout_steps = sim.timeout_steps();
+  const int dim = dyn.dim();
+  const bool own_p = b.per_particle_covariance();
+  const int cov_entries = own_p ? kCovEntries : 0;
+  const bool triggered = phase.on_after_steps >= 0;
+  const Cov Qd = dyn.process_covariance();
+  double f_linear[2][2] = {};  // the linear robot's F, the same at every state
+  if (dim == 2) {
+    const Cov F = dyn.transition_jacobian(b.nominal.data());
+    for (int r = 0; r < 2; ++r)
+      for (int c = 0; c < 2; ++c) f_linear[r][c] = F(r, c);
+  }
+  const double eps2 = eps_mean_m * eps_mean_m;
+  std::uint64_t particle_steps = 0;
+
+  // Copy the running particles into lanes; padding lanes never run.
+  Lanes L;
+  L.resize(padded(active.size()), own_p);
+  std::size_t live = active.size();
+  for (std::size_t l = 0; l < live; ++l) {
+    const std::uint32_t p = active[l];
+    L.slot[l] = p;
+    L.running[l] = 1.0;
+    for (int d = 0; d < dim; ++d) {
+      L.x[d][l] = b.x[d][p];
+      L.xh[d][l] = b.xh[d][p];
+    }
+    for (int k = 0; k < cov_entries; ++k) L.p[k][l] = b.p[k][p];
+  }
+  // Padding lanes hold a harmless copy of lane 0 so that no NaN can arise in them.
+  for (std::size_t l = live; l < L.count; ++l) {
+    for (int d = 0; d < dim; ++d) {
+      L.x[d][l] = live ? L.x[d][0] : 0.0;
+      L.xh[d][l] = live ? L.xh[d][0] : 0.0;
+    }
+    for (int k = 0; k < cov_entries; ++k) L.p[k][l] = live ? L.p[k][0] : 0.0;
+  }
+
+  auto retire = [&](std::size_t l) {  // hand a lane's particle back to the belief and ledger
+    const std::uint32_t p = L.slot[l];
+    for (int d = 0; d < dim; ++d) {
+      b.x[d][p] = L.x[d][l];
+      b.xh[d][p] = L.xh[d][l];
+    }
+    for (int k = 0; k < cov_entries; ++k) b.p[k][p] = L.p[k][l];
+    const std::uint32_t s = L.steps[l];
+    ledger.steps_total[p] += s;
+    if (triggered) {
+      const std::uint32_t before = static_cast<std::uint32_t>(phase.on_after_steps);
+      const std::uint32_t off_part = std::min(s, before);
+      if (phase.booting) ledger.steps_boot[p] += off_part;
+      ledger.steps_on[p] += s - off_part;
+    } else if (phase.booting) {
+      ledger.steps_boot[p] += s;
+    }
+    if (L.collided[l]) ledger.collided[p] = 1;
+  };
+
+  std::size_t running = live;
+  for (int t = 0;; ++t) {
+    if (!triggered && t >= phase.fixed_steps) break;
+    if (running == 0) break;
+    if (triggered && t >= timeout_steps) {
+      if (timeouts) *timeouts += running;
+      for (std::size_t l = 0; l < live; ++l)
+        if (L.running[l] > 0.0) ++ledger.timeouts[L.slot[l]];
+      break;
+    }
+    const bool loc_on = triggered && t >= phase.on_after_steps;
+    // The localization's first measurement comes one full period after the boot completes, also
+    // when the boot completes exactly at the law's start (on_after_steps = 0 with booting: the
+    // earlier laws of the sbo lasted exactly T_boot). An on-law (on from its start, not booting)
+    // keeps the clock it was handed: the localization was already on.
+    if (triggered && t == phase.on_after_steps && (t > 0 || phase.booting)) b.steps_since_measurement = 0;
+
+    // The estimate's heading before it moves serves the covariance's prediction, the controller
+    // and the estimate's own prediction. The covariance's prediction is linearized at each
+    // particle's estimate, or (shared) once along the nominal.
+    if (dim == 4) sincos_lanes(L.count, L.xh[3].data(), L.cos_e.data(), L.sin_e.data());
+    double* pl[kCovEntries] = {};
+    for (int k = 0; k < cov_entries; ++k) pl[k] = L.p[k].data();
+    if (own_p && dim == 2)
+      predict_covariance_lanes_linear(L.count, pl, L.running.data(), f_linear, Qd(0, 0));
+    else if (own_p)
+      predict_covariance_lanes(L.count, L.xh[2].data(), L.cos_e.data(), L.sin_e.data(), pl, L.running.data(),
+                               dyn.dt_s(), Qd(0, 0));
+    else
+      covariance_predict(b.P, dyn.transition_jacobian(b.nominal.data()), Qd);
+    double u[kMaxStateDim];
+    dyn.control(b.nominal.data(), phase.wx, phase.wy, u);
+    dyn.predict(b.nominal.data(), u);
+
+    for (std::size_t l = 0; l < L.count; ++l) L.steps[l] += L.running[l] > 0.0 ? 1 : 0;
+    particle_steps += running;
+    draw_normals(L, process_noise, static_cast<std::uint32_t>(step_counter), b.stream_offset, dim);
+    step_lanes(L, dyn, phase.wx, phase.wy);
+    if (observer)
+      for (std::size_t l = 0; l < L.count; ++l)
+        if (L.running[l] > 0.0) observer->on_step(L.slot[l], L.x[0][l], L.x[1][l], loc_on, phase.booting);
+    for (std::size_t l = 0; l < L.count; ++l) {
+      if (L.running[l] > 0.0 && coll.collides(L.x[0][l], L.x[1][l])) {
+        L.collided[l] = 1;
+        L.running[l] = 0.0;
+        --running;
+      }
+    }
+
+    // Measurement z = x + v at the active sensor's rate; the gain is shared (H = I).
+    const int period = loc_on ? sensors.localization_steps : sensors.odometry_steps;
+    const double sigma = loc_on ? sensors.sigma_localization : sensors.sigma_odometry;
+    bool measured = false;
+    if (++b.steps_since_measurement >= period) {
+      b.steps_since_measurement = 0;
+      measured = true;
+      draw_normals(L, measurement_noise, static_cast<std::uint32_t>(step_counter), b.stream_offset, dim);
+      if (own_p) {
+        measure_lanes_own_covariance(L, pl, sigma);
+      } else {
+        const Cov K = covariance_update(b.P, sigma);
+        measure_lanes(L, dim, K, sigma);
+      }
+    }
+
+    // Trigger of eq. (termrule) once localization is on, checked when the estimate is new.
+    if (own_p && loc_on && measured && phase.q_target != nullptr) {
+      running -= trigger_lanes(L.count, L.xh[0].data(), L.xh[1].data(), pl, L.running.data(),
+                               *phase.q_target, eps_var, phase.wx, phase.wy, eps2, L.stop.data());
+      for (std::size_t l = 0; l < L.count; ++l)
+        if (L.stop[l]) L.running[l] = 0.0;
+    } else if (!own_p && loc_on && measured && phase.q_target != nullptr &&
+               (b.P - *phase.q_target).cwiseAbs().maxCoeff() < eps_var) {
+      for (std::size_t l = 0; l < L.count; ++l) {
+        if (L.running[l] == 0.0) continue;
+        const double ex = L.xh[0][l] - phase.wx, ey = L.xh[1][l] - phase.wy;
+        if (ex * ex + ey * ey < eps2) {
+          L.running[l] = 0.0;
+          --running;
+        }
+      }
+    }
+    ++step_counter;
+
+    // Compact when most lanes have stopped: retire the stopped ones, keep the order.
+    if (running > 0 && running * 2 < live && live > 4 * kLaneBlock) {
+      std::size_t keep = 0;
+      for (std::size_t l = 0; l < live; ++l) {
+        if (L.running[l] == 0.0) {
+          retire(l);
+          continue;
+        }
+        if (keep != l) {
+          L.slot[keep] = L.slot[l];
+          L.steps[keep] = L.steps[l];
+          L.collided[keep] = L.collided[l];
+          for (int d = 0; d < dim; ++d) {
+            L.x[d][keep] = L.x[d][l];
+            L.xh[d][keep] = L.xh[d][l];
+          }
+          for (int k = 0; k < cov_entries; ++k) L.p[k][keep] = L.p[k][l];
+        }
+        L.running[keep] = 1.0;
+        ++keep;
+      }
+      live = keep;
+      const std::size_t n = padded(live);
+      for (std::size_t l = live; l < n; ++l) {
+        L.running[l] = 0.0;
+        L.collided[l] = 0;
+        for (int d = 0; d < dim; ++d) {
+          L.x[d][l] = L.x[d][0];
+          L.xh[d][l] = L.xh[d][0];
+        }
+        for (int k = 0; k < cov_entries; ++k) L.p[k][l] = L.p[k][0];
+      }
+      L.count = n;
+    }
+  }
+
+  // Everything still in a lane goes back; `active` keeps the particles still running (for a
+  // time-triggered law: the survivors), in slot order.
+  active.clear();
+  for (std::size_t l = 0; l < live; ++l) {
+    retire(l);
+    if (L.running[l] > 0.0 && !triggered) active.push_back(L.slot[l]);
+  }
+  return particle_steps;
+}
+
+}  // namespace TRADEOFF_KERNEL_NS
+}  // namespace tradeoff

@@ -1,0 +1,29 @@
+// The particle kernel's entry points, one per instruction set it is compiled for: each runs one
+// law for at most kTileParticles particles (LawSimulator::run's contract, for one tile of lanes).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "abstraction/law_simulator.h"
+
+namespace tradeoff {
+
+// Particles simulated together through a whole law: enough lanes for the vector loops, few
+// enough that their arrays stay in the core's cache (about 180 bytes per particle).
+constexpr std::size_t kTileParticles = 512;
+
+#define TRADEOFF_DECLARE_LAW_KERNEL(ns)                                                              \
+  namespace ns {                                                                                     \
+  std::uint64_t run_law_tile(const LawSimulator& sim, BeliefParticles& b, const LawPhase& phase,     \
+                             const RandomStream& process_noise, const RandomStream& measurement_noise, \
+                             std::uint64_t& step_counter, std::vector<std::uint32_t>& active,        \
+                             ParticleLedger& ledger, std::uint64_t* timeouts, StepObserver* observer); \
+  }
+TRADEOFF_DECLARE_LAW_KERNEL(kernel_generic)
+TRADEOFF_DECLARE_LAW_KERNEL(kernel_avx2)
+TRADEOFF_DECLARE_LAW_KERNEL(kernel_avx512)
+#undef TRADEOFF_DECLARE_LAW_KERNEL
+
+}  // namespace tradeoff
