@@ -43,8 +43,19 @@ class CollisionMap {
 
   double robot_radius_m() const { return radius_; }
 
+  // The raster as the particle kernel reads it, so that its loop over lanes computes every cell
+  // index in vector registers and calls clearance() only for points in mixed cells; it must
+  // answer exactly as collides().
+  struct Raster {
+    double x0, y0, inv_cell;
+    int nx, ny;
+    const std::uint8_t* cells;
+  };
+  Raster raster() const { return {x0_, y0_, inv_cell_, nx_, ny_, cells_.data()}; }
+  static constexpr std::uint8_t kFreeCell = 0, kBlockedCell = 1, kMixedCell = 2;
+
  private:
-  static constexpr std::uint8_t kFree = 0, kBlocked = 1, kMixed = 2;
+  static constexpr std::uint8_t kFree = kFreeCell, kBlocked = kBlockedCell, kMixed = kMixedCell;
   Workspace ws_;
   double radius_;
   double x0_, y0_, inv_cell_;

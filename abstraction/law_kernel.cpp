@@ -35,6 +35,7 @@ struct Lanes {
   // cos and sin of the true heading x[3] and of the estimate's xh[3] (unicycle and rover).
   std::vector<double> cos_x, sin_x, cos_e, sin_e;
   std::array<std::vector<double>, 5> scratch;  // Box-Muller's intermediate arrays
+  std::vector<std::int64_t> cell;              // raster cell of each lane (collide_lanes)
 
   void resize(std::size_t n, bool per_particle_covariance) {
     count = n;
@@ -52,6 +53,7 @@ struct Lanes {
     for (auto& r : raw) r.assign(n, 0);
     for (auto* v : {&cos_x, &sin_x, &cos_e, &sin_e}) v->assign(n, 0.0);
     for (auto& v : scratch) v.assign(n, 0.0);
+    cell.assign(n, 0);
   }
 };
 
@@ -107,6 +109,38 @@ void draw_normals(Lanes& L, const RandomStream& stream, std::uint32_t step, std:
   }
   box_muller_lanes(L, r0, r1, L.noise[0].data(), L.noise[1].data());
   box_muller_lanes(L, r2, r3, L.noise[2].data(), L.noise[3].data());
+}
+
+// CollisionMap::collides for every running lane: the cell index of every lane in vector
+// registers (-1 outside the raster, which collides), then the exact test for lanes in mixed
+// cells. Marks the colliding lanes stopped and returns how many collided.
+std::size_t collide_lanes(Lanes& L, const CollisionMap& coll) {
+  const CollisionMap::Raster r = coll.raster();
+  const std::size_t n = L.count;
+  const double* __restrict x = L.x[0].data();
+  const double* __restrict y = L.x[1].data();
+  std::int64_t* __restrict cell = L.cell.data();
+  const double nx = r.nx, ny = r.ny;
+  const std::int64_t last_x = r.nx - 1, last_y = r.ny - 1;
+  for (std::size_t l = 0; l < n; ++l) {
+    const double fx = (x[l] - r.x0) * r.inv_cell, fy = (y[l] - r.y0) * r.inv_cell;
+    const bool inside = fx >= 0.0 && fy >= 0.0 && fx <= nx && fy <= ny;  // false for NaN
+    const std::int64_t ix = std::min(static_cast<std::int64_t>(inside ? fx : 0.0), last_x);
+    const std::int64_t iy = std::min(static_cast<std::int64_t>(inside ? fy : 0.0), last_y);
+    cell[l] = inside ? iy * r.nx + ix : -1;
+  }
+  std::size_t collided = 0;
+  for (std::size_t l = 0; l < n; ++l) {
+    if (L.running[l] == 0.0) continue;
+    const std::uint8_t c = cell[l] < 0 ? CollisionMap::kBlockedCell : r.cells[cell[l]];
+    const bool hit = c == CollisionMap::kMixedCell ? coll.clearance(x[l], y[l]) < 0.0 : c == CollisionMap::kBlockedCell;
+    if (hit) {
+      L.collided[l] = 1;
+      L.running[l] = 0.0;
+      ++collided;
+    }
+  }
+  return collided;
 }
 
 // One integration step of the true closed loop for every lane (masked by `running`).
@@ -356,13 +390,7 @@ std::uint64_t run_law_tile(const LawSimulator& sim, BeliefParticles& b, const La
     if (observer)
       for (std::size_t l = 0; l < L.count; ++l)
         if (L.running[l] > 0.0) observer->on_step(L.slot[l], L.x[0][l], L.x[1][l], loc_on, phase.booting);
-    for (std::size_t l = 0; l < L.count; ++l) {
-      if (L.running[l] > 0.0 && coll.collides(L.x[0][l], L.x[1][l])) {
-        L.collided[l] = 1;
-        L.running[l] = 0.0;
-        --running;
-      }
-    }
+    running -= collide_lanes(L, coll);
 
     // Measurement z = x + v at the active sensor's rate; the gain is shared (H = I).
     const int period = loc_on ? sensors.localization_steps : sensors.odometry_steps;
