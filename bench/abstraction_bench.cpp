@@ -1,10 +1,12 @@
 // Benchmarks of the abstraction: the particle kernel's particle-steps per second for each model,
 // and the MDP build time of every shipped scenario at N = 1,000 and N = 10,000 particles.
-// Run: build/bench/abstraction_bench [--benchmark_filter=Kernel]
+// Run: build/bench/abstraction_bench [--benchmark_filter=kernel/]  (kernel/*/auto/: what runs here)
 #include <benchmark/benchmark.h>
 
+#include <cstdlib>
 #include <filesystem>
 
+#include "abstraction/kernel_isa.h"
 #include "abstraction/law_simulator.h"
 #include "abstraction/mdp_builder.h"
 #include "abstraction/scenario_loader.h"
@@ -18,10 +20,23 @@ std::string scenario_path(const std::string& name) {
 }
 
 // One time-triggered law (odometry only) on N particles from B~_0, repeated; with one covariance
-// per particle (the unicycle's and rover's default) or one shared along the nominal.
-void kernel(benchmark::State& state, const std::string& scenario, bool per_particle_covariance) {
+// per particle (the unicycle's and rover's default) or one shared along the nominal; by the
+// kernel built for `isa` ("auto": the one the tool would choose here).
+void kernel(benchmark::State& state, const std::string& scenario, bool per_particle_covariance,
+            const std::string& isa) {
+  if (isa != "auto") {
+    bool runs = false;
+    for (KernelIsa k : available_kernel_isas()) runs = runs || isa == kernel_isa_name(k);
+    if (!runs) {
+      state.SkipWithError("this instruction set is not built or not supported by this CPU");
+      return;
+    }
+  }
+  setenv("TRADEOFF_KERNEL_ISA", isa.c_str(), 1);
   const Scenario sc = load_scenario(scenario_path(scenario));
   const SimulationSetup setup(sc);
+  unsetenv("TRADEOFF_KERNEL_ISA");
+  state.SetLabel(kernel_isa_name(setup.simulator.kernel_isa()));
   const std::size_t n = static_cast<std::size_t>(state.range(0));
   const int dim = setup.dynamics.dim();
   std::uint64_t steps = 0;
@@ -69,11 +84,27 @@ void build(benchmark::State& state, const std::string& scenario) {
   state.counters["build_s"] = stats.build_time_s;
 }
 
-BENCHMARK_CAPTURE(kernel, unicycle_per_particle, std::string("tiny"), true)->Arg(512)->Arg(2048)->Arg(10000)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(kernel, unicycle_shared, std::string("tiny"), false)->Arg(10000)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(kernel, rover_per_particle, std::string("rover"), true)->Arg(10000)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(kernel, rover_shared, std::string("rover"), false)->Arg(10000)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(kernel, linear2d, std::string("hardware-ipc"), false)->Arg(10000)->Unit(benchmark::kMillisecond);
+#define TRADEOFF_KERNEL_BENCH(isa)                                                                       \
+  BENCHMARK_CAPTURE(kernel, unicycle_per_particle/isa, std::string("tiny"), true, std::string(#isa))        \
+      ->Arg(10000)->Unit(benchmark::kMillisecond);                                                          \
+  BENCHMARK_CAPTURE(kernel, unicycle_shared/isa, std::string("tiny"), false, std::string(#isa))             \
+      ->Arg(10000)->Unit(benchmark::kMillisecond);                                                          \
+  BENCHMARK_CAPTURE(kernel, rover_per_particle/isa, std::string("rover"), true, std::string(#isa))          \
+      ->Arg(10000)->Unit(benchmark::kMillisecond);                                                          \
+  BENCHMARK_CAPTURE(kernel, rover_shared/isa, std::string("rover"), false, std::string(#isa))               \
+      ->Arg(10000)->Unit(benchmark::kMillisecond);                                                          \
+  BENCHMARK_CAPTURE(kernel, linear2d/isa, std::string("hardware-ipc"), false, std::string(#isa))            \
+      ->Arg(10000)->Unit(benchmark::kMillisecond)
+// kernel/<model>/auto/N is what the tool runs here; the others compare the instruction sets.
+BENCHMARK_CAPTURE(kernel, unicycle_per_particle/auto, std::string("tiny"), true, std::string("auto"))
+    ->Arg(512)->Arg(2048)->Arg(10000)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(kernel, rover_per_particle/auto, std::string("rover"), true, std::string("auto"))
+    ->Arg(10000)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(kernel, linear2d/auto, std::string("hardware-ipc"), false, std::string("auto"))
+    ->Arg(10000)->Unit(benchmark::kMillisecond);
+TRADEOFF_KERNEL_BENCH(generic);
+TRADEOFF_KERNEL_BENCH(avx2);
+TRADEOFF_KERNEL_BENCH(avx512);
 
 #define TRADEOFF_BUILD_BENCH(label, file)                                                   \
   BENCHMARK_CAPTURE(build, label, std::string(file))                                       \
