@@ -11,8 +11,8 @@
 namespace tradeoff {
 
 // Particles simulated together through a whole law: enough lanes for the vector loops, few
-// enough that their arrays stay in the core's cache (about 180 bytes per particle).
-constexpr std::size_t kTileParticles = 512;
+// enough that their arrays (about 250 bytes per particle) stay in the core's L1 cache.
+constexpr std::size_t kTileParticles = 128;
 
 #define TRADEOFF_DECLARE_LAW_KERNEL(ns)                                                              \
   namespace ns {                                                                                     \
