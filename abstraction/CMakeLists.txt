@@ -13,9 +13,11 @@ target_include_directories(tradeoff_abstraction PUBLIC ${RANDOM123_INCLUDE_DIR})
 # own namespace. fast-math lets GCC call glibc's vector cos/log (libmvec). Eigen objects cross
 # into the kernel from files built without AVX: Eigen's alignment assumption stays at the SSE2
 # value every other file uses, or aligned loads fault.
+# Without optimization (Debug, or no build type) GCC leaves inline functions out of line, and one
+# AVX-512 copy could serve the whole program: such builds get the baseline kernel only.
 set(TRADEOFF_KERNEL_ISAS generic)
 set(TRADEOFF_KERNEL_FLAGS_generic -ffast-math)
-if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo|MinSizeRel)$")
   include(CheckCXXCompilerFlag)
   check_cxx_compiler_flag("-mavx512f -mavx512vl -mavx512dq -mavx512bw -mprefer-vector-width=512"
     TRADEOFF_COMPILER_HAS_AVX512)
