@@ -21,7 +21,7 @@ namespace tradeoff {
 namespace TRADEOFF_KERNEL_NS {
 namespace {
 
-// c[l] = cos x[l] and s[l] = sin x[l] for l < n; n is a multiple of 8 (the lanes are padded).
+// c[l] = cos x[l] and s[l] = sin x[l] for l < n; n is a multiple of 16 (the lanes are padded).
 inline void sincos_lanes(std::size_t n, const double* __restrict x, double* __restrict c,
                          double* __restrict s) {
 #if defined(__AVX512F__)
@@ -45,12 +45,44 @@ inline void sincos_lanes(std::size_t n, const double* __restrict x, double* __re
 #endif
 }
 
-// y[l] = log x[l] for l < n; n a multiple of 8.
+// y[l] = log x[l] for l < n; n a multiple of 16.
 inline void log_lanes(std::size_t n, const double* __restrict x, double* __restrict y) {
 #if defined(__AVX512F__)
   for (std::size_t l = 0; l < n; l += 8) _mm512_storeu_pd(y + l, Sleef_finz_logd8_u10avx512f(_mm512_loadu_pd(x + l)));
 #elif defined(TRADEOFF_LANE_MATH_SLEEF)
   for (std::size_t l = 0; l < n; l += 4) _mm256_storeu_pd(y + l, Sleef_finz_logd4_u10avx2(_mm256_loadu_pd(x + l)));
+#else
+  for (std::size_t l = 0; l < n; ++l) y[l] = std::log(x[l]);
+#endif
+}
+
+// The same in single precision, for Box-Muller's normals; n is a multiple of 16.
+inline void sincos_lanes(std::size_t n, const float* __restrict x, float* __restrict c, float* __restrict s) {
+#if defined(__AVX512F__)
+  for (std::size_t l = 0; l < n; l += 16) {
+    const Sleef___m512_2 r = Sleef_finz_sincosf16_u35avx512f(_mm512_loadu_ps(x + l));
+    _mm512_storeu_ps(s + l, r.x);
+    _mm512_storeu_ps(c + l, r.y);
+  }
+#elif defined(TRADEOFF_LANE_MATH_SLEEF)
+  for (std::size_t l = 0; l < n; l += 8) {
+    const Sleef___m256_2 r = Sleef_finz_sincosf8_u35avx2(_mm256_loadu_ps(x + l));
+    _mm256_storeu_ps(s + l, r.x);
+    _mm256_storeu_ps(c + l, r.y);
+  }
+#else
+  for (std::size_t l = 0; l < n; ++l) {
+    c[l] = std::cos(x[l]);
+    s[l] = std::cos(x[l] - 1.57079632679489661923f);
+  }
+#endif
+}
+
+inline void log_lanes(std::size_t n, const float* __restrict x, float* __restrict y) {
+#if defined(__AVX512F__)
+  for (std::size_t l = 0; l < n; l += 16) _mm512_storeu_ps(y + l, Sleef_finz_logf16_u10avx512f(_mm512_loadu_ps(x + l)));
+#elif defined(TRADEOFF_LANE_MATH_SLEEF)
+  for (std::size_t l = 0; l < n; l += 8) _mm256_storeu_ps(y + l, Sleef_finz_logf8_u10avx2(_mm256_loadu_ps(x + l)));
 #else
   for (std::size_t l = 0; l < n; ++l) y[l] = std::log(x[l]);
 #endif

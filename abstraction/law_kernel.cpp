@@ -21,7 +21,7 @@ namespace tradeoff {
 namespace TRADEOFF_KERNEL_NS {
 namespace {
 
-constexpr std::size_t kLaneBlock = 8;
+constexpr std::size_t kLaneBlock = 16;  // a vector of 16 floats (Box-Muller) per block
 struct Lanes {
   std::size_t count = 0;  // padded size
   std::array<std::vector<double>, kMaxStateDim> x, xh, noise;
@@ -34,7 +34,7 @@ struct Lanes {
   std::array<std::vector<std::uint32_t>, 4> raw;  // Philox output words
   // cos and sin of the true heading x[3] and of the estimate's xh[3] (unicycle and rover).
   std::vector<double> cos_x, sin_x, cos_e, sin_e;
-  std::array<std::vector<double>, 5> scratch;  // Box-Muller's intermediate arrays
+  std::array<std::vector<float>, 5> scratch;  // Box-Muller's intermediate arrays
   std::vector<std::int64_t> cell;              // raster cell of each lane (collide_lanes)
 
   void resize(std::size_t n, bool per_particle_covariance) {
@@ -52,33 +52,37 @@ struct Lanes {
     collided.assign(n, 0);
     for (auto& r : raw) r.assign(n, 0);
     for (auto* v : {&cos_x, &sin_x, &cos_e, &sin_e}) v->assign(n, 0.0);
-    for (auto& v : scratch) v.assign(n, 0.0);
+    for (auto& v : scratch) v.assign(n, 0.0f);
     cell.assign(n, 0);
   }
 };
 
 std::size_t padded(std::size_t n) { return (n + kLaneBlock - 1) / kLaneBlock * kLaneBlock; }
 
-// Box-Muller (abstraction/random_stream.h) of the word pairs (a[l], b[l]) into two standard
-// normals per lane, in passes so that the logarithm and the sine and cosine are vector calls.
+// Box-Muller of the word pairs (a[l], b[l]) into two standard normals per lane, in single
+// precision (docs/semantics.md, "Random numbers"): u1 = (a' + 1/4) / 2^31 with a' the top 31 bits
+// of a, angle = 2 pi (b' + 1/2) / 2^24 with b' the top 24 bits of b, z = sqrt(-2 ln u1) (cos,
+// sin)(angle). The words are converted as signed integers, which every vector unit converts alike
+// (correctly rounded). A float's 24 bits are far finer than any use of a normal here needs, and
+// the tail still reaches 6.8 standard deviations; log, sin and cos run 16 lanes per vector.
 void box_muller_lanes(Lanes& L, const std::uint32_t* __restrict a, const std::uint32_t* __restrict b,
                       double* __restrict z0, double* __restrict z1) {
-  constexpr double kTwoPi = 6.283185307179586476925286766559;
-  constexpr double kScale = 1.0 / 4294967296.0;
+  constexpr float kTwoPiOver2To24 = 6.283185307179586476925286766559f / 16777216.0f;
+  constexpr float kScale = 1.0f / 2147483648.0f;
   const std::size_t n = L.count;
-  double* __restrict u = L.scratch[0].data();
-  double* __restrict angle = L.scratch[1].data();
-  double* __restrict log_u = L.scratch[2].data();
-  double* __restrict c = L.scratch[3].data();
-  double* __restrict s = L.scratch[4].data();
+  float* __restrict u = L.scratch[0].data();
+  float* __restrict angle = L.scratch[1].data();
+  float* __restrict log_u = L.scratch[2].data();
+  float* __restrict c = L.scratch[3].data();
+  float* __restrict s = L.scratch[4].data();
   for (std::size_t l = 0; l < n; ++l) {
-    u[l] = (static_cast<double>(a[l]) + 0.5) * kScale;  // in (0, 1): the log is finite
-    angle[l] = kTwoPi * (static_cast<double>(b[l]) + 0.5) * kScale;
+    u[l] = (static_cast<float>(static_cast<std::int32_t>(a[l] >> 1)) + 0.25f) * kScale;  // in (0, 1]
+    angle[l] = (static_cast<float>(static_cast<std::int32_t>(b[l] >> 8)) + 0.5f) * kTwoPiOver2To24;
   }
   log_lanes(n, u, log_u);
   sincos_lanes(n, angle, c, s);
   for (std::size_t l = 0; l < n; ++l) {
-    const double r = std::sqrt(-2.0 * log_u[l]);
+    const float r = std::sqrt(-2.0f * log_u[l]);
     z0[l] = r * c[l];
     z1[l] = r * s[l];
   }

@@ -1,4 +1,4 @@
-// Counter-based random numbers (Random123's Philox4x32-10 and a Box-Muller transform): every
+// Counter-based random numbers (Random123's Philox4x32-7 and a Box-Muller transform): every
 // draw is a pure function of (seed, stream key, particle, step), so results are identical for
 // any thread count and any scheduling. Nothing here keeps hidden state between calls.
 #pragma once
@@ -28,9 +28,9 @@ struct StreamKey {
   std::uint32_t action;
 };
 
-// Box-Muller transform of two 32-bit uniforms into two standard normals. Written out (rather
-// than Random123's boxmuller) so that loops over particles vectorize; the sine is taken as a
-// shifted cosine because GCC fuses sin+cos into a sincos call that has no vector version.
+// Box-Muller transform of two 32-bit uniforms into two standard normals, in double precision,
+// for the draws outside the particle kernel (a belief's true states); the kernel's lanes use the
+// single-precision transform of abstraction/law_kernel.cpp. The sine is a shifted cosine.
 inline void box_muller(std::uint32_t a, std::uint32_t b, double& z0, double& z1) {
   constexpr double kTwoPi = 6.283185307179586476925286766559;
   constexpr double kHalfPi = 1.5707963267948966192313216916398;
@@ -44,7 +44,9 @@ inline void box_muller(std::uint32_t a, std::uint32_t b, double& z0, double& z1)
 
 class RandomStream {
  public:
-  using Philox = r123::Philox4x32;
+  // Seven rounds: the Random123 paper reports Philox4x32-7 passing TestU01's BigCrush, and the
+  // particle kernel spends a large share of its time here.
+  using Philox = r123::Philox4x32_R<7>;
 
   RandomStream(const StreamKey& key, StreamPurpose purpose)
       : key_{{static_cast<std::uint32_t>(key.seed), static_cast<std::uint32_t>(key.seed >> 32)}},
