@@ -21,11 +21,7 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND CMAKE_BUILD_TYPE 
   include(CheckCXXCompilerFlag)
   check_cxx_compiler_flag("-mavx512f -mavx512vl -mavx512dq -mavx512bw -mprefer-vector-width=512"
     TRADEOFF_COMPILER_HAS_AVX512)
-  # -fno-finite-math-only: under full fast-math GCC computes vectorized float square roots from
-  # the reciprocal-square-root estimate, whose precision differs between AVX2 and AVX-512 (and
-  # -mrecip=none does not stop it in GCC 12). These builds call SLEEF, not libmvec, so they do
-  # not need the rest of fast-math's promise.
-  set(TRADEOFF_KERNEL_FLAGS_avx2 -ffast-math -fno-finite-math-only -mavx2 -mfma -DEIGEN_MAX_ALIGN_BYTES=16
+  set(TRADEOFF_KERNEL_FLAGS_avx2 -ffast-math -mavx2 -mfma -DEIGEN_MAX_ALIGN_BYTES=16
     -DEIGEN_MAX_STATIC_ALIGN_BYTES=16)
   list(APPEND TRADEOFF_KERNEL_ISAS avx2)
   if(TRADEOFF_COMPILER_HAS_AVX512)

@@ -88,6 +88,19 @@ inline void log_lanes(std::size_t n, const float* __restrict x, float* __restric
 #endif
 }
 
+// y[l] = sqrt x[l] in single precision, correctly rounded in every build. Written with the
+// vector units' own square root because under fast-math GCC would vectorize sqrtf through the
+// reciprocal-square-root estimate, whose precision differs between AVX2 and AVX-512.
+inline void sqrt_lanes(std::size_t n, const float* __restrict x, float* __restrict y) {
+#if defined(__AVX512F__)
+  for (std::size_t l = 0; l < n; l += 16) _mm512_storeu_ps(y + l, _mm512_sqrt_ps(_mm512_loadu_ps(x + l)));
+#elif defined(TRADEOFF_LANE_MATH_SLEEF)
+  for (std::size_t l = 0; l < n; l += 8) _mm256_storeu_ps(y + l, _mm256_sqrt_ps(_mm256_loadu_ps(x + l)));
+#else
+  for (std::size_t l = 0; l < n; ++l) y[l] = std::sqrt(x[l]);
+#endif
+}
+
 }  // namespace
 }  // namespace TRADEOFF_KERNEL_NS
 }  // namespace tradeoff

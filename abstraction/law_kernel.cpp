@@ -34,7 +34,7 @@ struct Lanes {
   std::array<std::vector<std::uint32_t>, 4> raw;  // Philox output words
   // cos and sin of the true heading x[3] and of the estimate's xh[3] (unicycle and rover).
   std::vector<double> cos_x, sin_x, cos_e, sin_e;
-  std::array<std::vector<float>, 5> scratch;  // Box-Muller's intermediate arrays
+  std::array<std::vector<float>, 6> scratch;  // Box-Muller's intermediate arrays
   std::vector<std::int64_t> cell;              // raster cell of each lane (collide_lanes)
 
   void resize(std::size_t n, bool per_particle_covariance) {
@@ -81,10 +81,12 @@ void box_muller_lanes(Lanes& L, const std::uint32_t* __restrict a, const std::ui
   }
   log_lanes(n, u, log_u);
   sincos_lanes(n, angle, c, s);
+  for (std::size_t l = 0; l < n; ++l) log_u[l] *= -2.0f;
+  float* __restrict r = L.scratch[5].data();
+  sqrt_lanes(n, log_u, r);
   for (std::size_t l = 0; l < n; ++l) {
-    const float r = std::sqrt(-2.0f * log_u[l]);
-    z0[l] = r * c[l];
-    z1[l] = r * s[l];
+    z0[l] = r[l] * c[l];
+    z1[l] = r[l] * s[l];
   }
 }
 
@@ -431,8 +433,10 @@ std::uint64_t run_law_tile(const LawSimulator& sim, BeliefParticles& b, const La
     }
     ++step_counter;
 
-    // Compact when most lanes have stopped: retire the stopped ones, keep the order.
-    if (running > 0 && running * 2 < live && live > 4 * kLaneBlock) {
+    // Compact as soon as a whole block of lanes has stopped: retire the stopped ones, keep the
+    // order. Triggered laws stop their particles one by one, and every lane still in the tile
+    // costs a full step; moving a few hundred doubles is far cheaper.
+    if (running > 0 && padded(running) < L.count) {
       std::size_t keep = 0;
       for (std::size_t l = 0; l < live; ++l) {
         if (L.running[l] == 0.0) {
