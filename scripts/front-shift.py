@@ -7,8 +7,11 @@ For each scenario it compares
   - sigma_on and sigma_off (the same schedules, evaluated on both MDPs): P_targ, P_coll and
     E_energy;
   - the fronts as curves: the upper envelope of (E_energy, P_targ) and the lower envelope of
-    (E_energy, P_coll) over the vertices (what mixing vertices achieves), at every vertex energy
-    of either front inside the energies both cover.
+    (E_energy, P_coll) over the vertices (what mixing vertices achieves), at every vertex of
+    either front inside the range both cover: the vertical shift (the probability at equal
+    energy) and the horizontal one (the energy at equal probability). Where the envelope is
+    steep (a cheap vertex beside a much safer one) a tiny energy shift is a large vertical one,
+    so a vertex has moved by what the smaller of the two says.
 Probabilities are reported in units of their sampling error sqrt(p (1 - p) / N) (N the
 particles per belief, from mdp.json), energies in percent. Two independent abstractions differ
 by about sqrt(2) sampling errors at one standard deviation.
@@ -63,7 +66,7 @@ def main():
     names = sys.argv[3:] or sorted(d for d in os.listdir(new_out)
                                    if os.path.exists(os.path.join(new_out, d, "pareto.json")))
     print("| scenario | vertices old / new | sigma_on P_targ / P_coll [SE], E [%] | sigma_off P_targ / P_coll [SE], E [%] "
-          "| front P_targ: max shift [SE] | front P_coll: max shift [SE] |")
+          "| front P_targ: vertex moved most, vertical [SE] / horizontal [%] | front P_coll: the same |")
     print("|---|---:|---|---|---:|---:|")
     for name in names:
         old, n = load(old_out, name)
@@ -79,15 +82,25 @@ def main():
         for key, upper in (("P_targ", True), ("P_coll", False)):
             ho = envelope([(v["values"]["E_energy"], v["values"][key]) for v in old["vertices"]], upper)
             hn = envelope([(v["values"]["E_energy"], v["values"][key]) for v in new["vertices"]], upper)
-            lo, hi = max(ho[0][0], hn[0][0]), min(ho[-1][0], hn[-1][0])
-            worst = 0.0
-            for x in sorted({p[0] for p in ho + hn}):
-                if lo <= x <= hi:
-                    yo, yn = at(ho, x), at(hn, x)
-                    if yo is not None and yn is not None:
-                        d = (yn - yo) / se(yo, n)
-                        worst = d if abs(d) > abs(worst) else worst
-            shifts.append("%+.1f" % worst)
+            # The same curves as functions of the probability (monotone on the envelope).
+            io = sorted((y, x) for x, y in ho)
+            inn = sorted((y, x) for x, y in hn)
+            worst = None  # (vertical shift in SE, horizontal shift in %) of the vertex that moved most
+            for x, y in ho + hn:
+                yo, yn = at(ho, x), at(hn, x)
+                xo, xn = at(io, y), at(inn, y)
+                v = abs(yn - yo) / se(y, n) if yo is not None and yn is not None else None
+                h = 100 * abs(xn / xo - 1) if xo and xn else None
+                if v is None and h is None:
+                    continue
+                moved = min(d for d in (v, h if h is None else h / 0.3) if d is not None)
+                if worst is None or moved > worst[0]:
+                    worst = (moved, v, h)
+            if worst is None:
+                shifts.append("–")
+            else:
+                shifts.append("%s SE / %s%%" % ("%.1f" % worst[1] if worst[1] is not None else "–",
+                                                 "%.2f" % worst[2] if worst[2] is not None else "–"))
         print("| %s | %d / %d | %s | %s | %s | %s |" % (name, len(old["vertices"]), len(new["vertices"]),
                                                    cells[0], cells[1], shifts[0], shifts[1]))
 
