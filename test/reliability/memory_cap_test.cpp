@@ -22,6 +22,16 @@ using testing::slurp;
 
 const std::string kTiny = std::string(TRADEOFF_SOURCE_DIR) + "/scenarios/tiny.yaml";
 
+// The peak memory of a `tradeoff` that starts, reads its command line and fails at once: what
+// every refused run costs before it allocates anything of its own (the binary, its libraries
+// and, in sanitizer builds, the sanitizers' own tables), so that the bounds below measure only
+// what a command allocated.
+long baseline_rss_kib(const ScratchDir& scratch) {
+  const auto r = run_cli({"pareto", scratch / "no-such-output"}, scratch.path());
+  EXPECT_NE(r.exit_code, 0);
+  return r.max_rss_kib;
+}
+
 // A valid mdp.json of 12 MB: the tiny MDP with its JSON padded by whitespace (which the parser
 // must still read), so only its size is large.
 TEST(MemoryCap, LargeMdpJsonIsRefusedBeforeParsing) {
@@ -38,7 +48,8 @@ TEST(MemoryCap, LargeMdpJsonIsRefusedBeforeParsing) {
   EXPECT_NE(refused.err.find("memory cap of 100.0 MiB"), std::string::npos) << refused.err;
   EXPECT_NE(refused.err.find("bytes per byte of file"), std::string::npos) << refused.err;
   EXPECT_FALSE(std::filesystem::exists(out + "/pareto.json"));
-  EXPECT_LT(refused.max_rss_kib, 64 * 1024) << "the file was read before it was refused";
+  // Less than the file's 12 MiB above the baseline: the file was not even read into memory.
+  EXPECT_LT(refused.max_rss_kib, baseline_rss_kib(scratch) + 8 * 1024) << "the file was read before it was refused";
 
   // Under a cap it fits, the same file is read (the check is not a blanket refusal).
   const auto read = run_cli({"pareto", out, "--max-memory", "1000"}, scratch.path());
@@ -61,7 +72,7 @@ TEST(MemoryCap, LargeParetoJsonIsRefusedBeforeParsing) {
   EXPECT_EQ(refused.exit_code, 2) << refused.err;
   EXPECT_NE(refused.err.find(b + "/pareto.json"), std::string::npos) << refused.err;
   EXPECT_NE(refused.err.find("memory cap of 100.0 MiB"), std::string::npos) << refused.err;
-  EXPECT_LT(refused.max_rss_kib, 64 * 1024) << "the file was read before it was refused";
+  EXPECT_LT(refused.max_rss_kib, baseline_rss_kib(scratch) + 8 * 1024) << "the file was read before it was refused";
   EXPECT_TRUE(list_tree(scratch / "cmp").empty());
 
   const auto read = run_cli({"compare", a, b, "-o", scratch / "cmp", "--no-figures", "--max-memory", "1000"}, scratch.path());
@@ -98,7 +109,7 @@ TEST(MemoryCap, ValidationRunsAboveTheCapAreRefusedBeforeAllocating) {
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("--runs"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("above the memory cap of 100 MiB"), std::string::npos) << r.err;
-  EXPECT_LT(r.max_rss_kib, 64 * 1024);
+  EXPECT_LT(r.max_rss_kib, baseline_rss_kib(scratch) + 32 * 1024) << "the runs were allocated before the refusal";
   EXPECT_TRUE(list_tree(out).empty());
 }
 
