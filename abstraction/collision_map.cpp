@@ -20,7 +20,7 @@ CollisionMap::CollisionMap(const Workspace& workspace, double robot_radius_m, do
   inv_cell_ = 1.0 / cell_m;
   nx_ = std::max(1, static_cast<int>(std::ceil((ws_.x_max_m - ws_.x_min_m) / cell_m)));
   ny_ = std::max(1, static_cast<int>(std::ceil((ws_.y_max_m - ws_.y_min_m) / cell_m)));
-  cells_.assign(static_cast<std::size_t>(nx_) * ny_, kMixed);
+  cells_.assign(static_cast<std::size_t>(nx_) * ny_, kMixedCell);
   const double half_diag = cell_m * std::sqrt(0.5);
   for (int iy = 0; iy < ny_; ++iy)
     for (int ix = 0; ix < nx_; ++ix) {
@@ -28,9 +28,9 @@ CollisionMap::CollisionMap(const Workspace& workspace, double robot_radius_m, do
       const double c = clearance(cx, cy);
       // clearance is 1-Lipschitz, so a cell whose centre is further than half a diagonal from
       // the boundary of the collision set lies wholly on one side of it.
-      std::uint8_t v = kMixed;
-      if (c > half_diag * 1.0001) v = kFree;
-      if (c < -half_diag * 1.0001) v = kBlocked;
+      std::uint8_t v = kMixedCell;
+      if (c > half_diag * 1.0001) v = kFreeCell;
+      if (c < -half_diag * 1.0001) v = kBlockedCell;
       cells_[static_cast<std::size_t>(iy) * nx_ + ix] = v;
     }
 }

@@ -32,7 +32,7 @@ class CollisionMap {
     const std::size_t ix = std::min(static_cast<std::size_t>(fx), static_cast<std::size_t>(nx_ - 1));
     const std::size_t iy = std::min(static_cast<std::size_t>(fy), static_cast<std::size_t>(ny_ - 1));
     const std::uint8_t c = cells_[iy * static_cast<std::size_t>(nx_) + ix];
-    if (c != kMixed) return c == kBlocked;
+    if (c != kMixedCell) return c == kBlockedCell;
     return clearance(x, y) < 0.0;
   }
 
@@ -55,7 +55,6 @@ class CollisionMap {
   static constexpr std::uint8_t kFreeCell = 0, kBlockedCell = 1, kMixedCell = 2;
 
  private:
-  static constexpr std::uint8_t kFree = kFreeCell, kBlocked = kBlockedCell, kMixed = kMixedCell;
   Workspace ws_;
   double radius_;
   double x0_, y0_, inv_cell_;

@@ -1,7 +1,7 @@
-// cos, sin and log over the particle kernel's lanes. In the kernel's AVX2 and AVX-512 builds they
-// are SLEEF's deterministic functions (finz: FMA, the same bits whatever the vector width), so
-// both builds give identical particles and one sincos serves both; the baseline build lets GCC
-// call libmvec. Included only by the kernel's files, whose every function has internal linkage.
+// cos and sin (double, for the headings; float, for Box-Muller), log and sqrt (float) over the
+// particle kernel's lanes. In the kernel's AVX2 and AVX-512 builds they are SLEEF's deterministic
+// functions (finz: FMA, the same bits whatever the vector width) and the vector units' own square
+// root, so both builds give identical particles; the baseline build lets GCC call libmvec. Included only by the kernel's files, whose every function has internal linkage.
 #pragma once
 
 #include <cmath>
@@ -45,18 +45,7 @@ inline void sincos_lanes(std::size_t n, const double* __restrict x, double* __re
 #endif
 }
 
-// y[l] = log x[l] for l < n; n a multiple of 16.
-inline void log_lanes(std::size_t n, const double* __restrict x, double* __restrict y) {
-#if defined(__AVX512F__)
-  for (std::size_t l = 0; l < n; l += 8) _mm512_storeu_pd(y + l, Sleef_finz_logd8_u10avx512f(_mm512_loadu_pd(x + l)));
-#elif defined(TRADEOFF_LANE_MATH_SLEEF)
-  for (std::size_t l = 0; l < n; l += 4) _mm256_storeu_pd(y + l, Sleef_finz_logd4_u10avx2(_mm256_loadu_pd(x + l)));
-#else
-  for (std::size_t l = 0; l < n; ++l) y[l] = std::log(x[l]);
-#endif
-}
-
-// The same in single precision, for Box-Muller's normals; n is a multiple of 16.
+// cos and sin in single precision, for Box-Muller's normals; n is a multiple of 16.
 inline void sincos_lanes(std::size_t n, const float* __restrict x, float* __restrict c, float* __restrict s) {
 #if defined(__AVX512F__)
   for (std::size_t l = 0; l < n; l += 16) {
@@ -78,6 +67,7 @@ inline void sincos_lanes(std::size_t n, const float* __restrict x, float* __rest
 #endif
 }
 
+// y[l] = log x[l] in single precision; n a multiple of 16.
 inline void log_lanes(std::size_t n, const float* __restrict x, float* __restrict y) {
 #if defined(__AVX512F__)
   for (std::size_t l = 0; l < n; l += 16) _mm512_storeu_ps(y + l, Sleef_finz_logf16_u10avx512f(_mm512_loadu_ps(x + l)));

@@ -4,7 +4,7 @@
 // of kLaneBlock, so that the per-step loops (random numbers, Box-Muller, dynamics, filter update)
 // vectorize. A particle's arithmetic never depends on its lane, and its random numbers are keyed
 // by its slot, so results are the same whatever the lane layout, compaction or thread count.
-// Compiled with -ffast-math so that GCC can call the vector versions of cos and log (libmvec).
+// Compiled with -ffast-math; the vector math is abstraction/lane_math.h.
 // Everything here but run_law_tile has internal linkage, and every inline function it uses must
 // be inlined: an out-of-line copy would be shared with files built for a lesser instruction set
 // (the test kernel_objects_share_no_code checks it).
@@ -109,12 +109,8 @@ void draw_normals(Lanes& L, const RandomStream& stream, std::uint32_t step, std:
     r2[l] = r.v[2];
     r3[l] = r.v[3];
   }
-  if (dim <= 2) {
-    box_muller_lanes(L, r0, r1, L.noise[0].data(), L.noise[1].data());
-    return;
-  }
   box_muller_lanes(L, r0, r1, L.noise[0].data(), L.noise[1].data());
-  box_muller_lanes(L, r2, r3, L.noise[2].data(), L.noise[3].data());
+  if (dim > 2) box_muller_lanes(L, r2, r3, L.noise[2].data(), L.noise[3].data());
 }
 
 // CollisionMap::collides for every running lane: the cell index of every lane in vector
