@@ -202,7 +202,8 @@ __attribute__((noinline)) void step_unicycle(std::size_t n, double* __restrict x
   }
 }
 
-// cos_e and sin_e must hold the estimate's heading (heading_lanes) when the model has one.
+// cos_e and sin_e must hold cos and sin of the estimate's heading (run_law_tile computes them at the
+// start of each step, before the covariance prediction) when the model has one.
 void step_lanes(Lanes& L, const RobotDynamics& dyn, double wx, double wy) {
   if (dyn.model() != RobotModel::linear2d) sincos_lanes(L.count, L.x[3].data(), L.cos_x.data(), L.sin_x.data());
   switch (dyn.model()) {
