@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <condition_variable>
 #include <mutex>
 #include <stdexcept>
@@ -19,6 +20,7 @@
 #include "abstraction/simulation_setup.h"
 #include "common/input_error.h"
 #include "common/memory.h"
+#include "common/one_line_text.h"
 #include "common/progress.h"
 #include "common/worker_threads.h"
 
@@ -49,12 +51,20 @@ class DiagonalBuilder {
     if (on_chain) wait_for_chain(std::min(j + 2, n + 1));
     BeliefParticles b = on_chain ? chain_[static_cast<std::size_t>(j)] : initial_belief(j);
     std::uint64_t reached = N;
+    // The off-belief's surviving fraction since s_j^j: the product of the off-laws' k / N.
+    double surviving = 1.0;
+    bool beyond_window = false;
     ParticleLedger ledger;
     std::uint64_t steps = 0, timeouts_here = 0;
     for (int i = j; i <= n; ++i) {
       MdpState& st = mdp.state(mdp.decision_state(i, j));
       st.reached = reached;
       if (progress) progress->advance();
+      if (beyond_window) {
+        st.built = false;
+        add_unreachable_choices(mdp, i, j);
+        continue;
+      }
       if (reached == 0) {
         add_unreachable_choices(mdp, i, j);
         continue;
@@ -121,6 +131,17 @@ class DiagonalBuilder {
       }
       {
         const std::uint64_t k = survivors(ledger, N);
+        surviving *= static_cast<double>(k) / static_cast<double>(N);
+        if (k > 0 && outside_window(i + 1 - j, surviving)) {
+          // s_{i+1}^j is not built: its survivors go to coll, counted as pruned (the gap).
+          Choice c = make_choice(Action::off, mdp.coll(), N, mdp.coll(), &ledger, mdp,
+                                 max_steps({setup_.law_phase(i + 1)}));
+          c.pruned = k;
+          st.choices.push_back(std::move(c));
+          beyond_window = true;
+          reached = 0;
+          continue;
+        }
         st.choices.push_back(make_choice(Action::off, mdp.decision_state(i + 1, j), k, mdp.coll(),
                                          &ledger, mdp, max_steps({setup_.law_phase(i + 1)})));
         reached = k;
@@ -182,6 +203,17 @@ class DiagonalBuilder {
  private:
   // The `on` action at s_i^i: law i+1 on all N particles of `c` with localization on until its
   // trigger, on the streams of (j = i, i, on). Returns the particle-steps; `ledger` holds the rest.
+  // Whether s_i^j with i - j = `offset` lies beyond the window, its off-belief having kept
+  // `surviving` of the particles that left s_j^j.
+  bool outside_window(int offset, double surviving) const {
+    switch (sc_.window.mode) {
+      case AbstractionWindow::Mode::full: return false;
+      case AbstractionWindow::Mode::offset: return offset > sc_.window.max_offset;
+      case AbstractionWindow::Mode::automatic: return surviving < sc_.window.epsilon;
+    }
+    return false;
+  }
+
   std::uint64_t run_on_law(BeliefParticles& c, int i, ParticleLedger& ledger, std::uint64_t& timeouts) const {
     std::vector<std::uint32_t> active = all_slots(n_particles_);
     ledger.reset(n_particles_);
@@ -289,7 +321,7 @@ class DiagonalBuilder {
       c.energy_loc_j = dt * (boot_w * static_cast<double>(boot) +
                              sc_.localization_module.on_power_w * static_cast<double>(on)) * inv_n;
       c.energy_j = sc_.base_power_w * c.duration_s + c.energy_loc_j;
-      c.spread = reward_spread(*ledger, to < rest);
+      c.spread = reward_spread(*ledger, to < rest, to == rest);
       const double most_s = dt * static_cast<double>(choice_max_steps);
       // Under `off` the module draws nothing; otherwise at most its higher power throughout.
       const double loc_w = a == Action::off ? 0.0 : std::max(boot_w, sc_.localization_module.on_power_w);
@@ -300,7 +332,8 @@ class DiagonalBuilder {
 
   // Per outcome (collided or not), the mean of each reward over its particles, and the spread
   // around those means: what the error bars of a prediction need (docs/uncertainty.md).
-  RewardSpread reward_spread(const ParticleLedger& ledger, bool survivors_first) const {
+  // `one_outcome`: every particle went to the same state (a pruned off choice: all to coll).
+  RewardSpread reward_spread(const ParticleLedger& ledger, bool survivors_first, bool one_outcome) const {
     const std::size_t N = n_particles_;
     const double dt = sc_.dt_s;
     const double boot_w = sc_.localization_module.boot_energy_j / sc_.localization_module.boot_time_s;
@@ -315,7 +348,7 @@ class DiagonalBuilder {
     std::array<std::array<double, 3>, 2> sum{};
     std::array<std::uint64_t, 2> count{};
     for (std::size_t p = 0; p < N; ++p) {
-      const int g = ledger.collided[p] ? 0 : 1;
+      const int g = ledger.collided[p] || one_outcome ? 0 : 1;
       const std::array<double, 3> r = rewards(p);
       ++count[g];
       for (int k = 0; k < 3; ++k) sum[g][k] += r[k];
@@ -325,7 +358,7 @@ class DiagonalBuilder {
       for (int k = 0; k < 3; ++k) mean[g][k] = count[g] > 0 ? sum[g][k] / static_cast<double>(count[g]) : 0.0;
     std::array<double, 3> ss{};
     for (std::size_t p = 0; p < N; ++p) {
-      const int g = ledger.collided[p] ? 0 : 1;
+      const int g = ledger.collided[p] || one_outcome ? 0 : 1;
       const std::array<double, 3> r = rewards(p);
       for (int k = 0; k < 3; ++k) ss[k] += (r[k] - mean[g][k]) * (r[k] - mean[g][k]);
     }
@@ -396,7 +429,44 @@ std::size_t estimate_build_memory_bytes(const Scenario& sc, std::uint64_t partic
   return (static_cast<std::size_t>(threads) * per_particle + chain) * particles + states * 400;
 }
 
+AbstractionWindow parse_window(const std::string& text) {
+  AbstractionWindow w;
+  w.epsilon = std::numeric_limits<double>::quiet_NaN();  // unset: resolve_window takes the scenario's
+  if (text == "full") return w;
+  if (text == "auto") {
+    w.mode = AbstractionWindow::Mode::automatic;
+    return w;
+  }
+  if (text.empty() || text.size() > 6 || text.find_first_not_of("0123456789") != std::string::npos ||
+      std::stoi(text) < 1 || std::stoi(text) > 100000)
+    throw InputError("command line", 0, "--window",
+                     "expected full, auto or an integer K in 1..100000 (build s_i^j for i - j <= K); got '" +
+                         one_line_text(text) + "'");
+  w.mode = AbstractionWindow::Mode::offset;
+  w.max_offset = std::stoi(text);
+  return w;
+}
+
+AbstractionWindow resolve_window(const Scenario& sc, const BuildOptions& options) {
+  AbstractionWindow w = sc.window;
+  if (options.window) {
+    const double scenario_epsilon = w.epsilon;
+    w = *options.window;
+    if (std::isnan(w.epsilon)) w.epsilon = scenario_epsilon;  // --window auto keeps the scenario's epsilon
+  }
+  if (options.window_epsilon) {
+    if (w.mode != AbstractionWindow::Mode::automatic)
+      throw InputError("command line", 0, "--window-epsilon",
+                       "is used only with an automatic window; expected --window auto or a scenario with window: auto");
+    if (!(*options.window_epsilon > 0 && *options.window_epsilon < 1))
+      throw InputError("command line", 0, "--window-epsilon", "expected a number in (0, 1)");
+    w.epsilon = *options.window_epsilon;
+  }
+  return w;
+}
+
 void check_build_memory(const Scenario& sc, const BuildOptions& options) {
+  (void)resolve_window(sc, options);
   const std::uint64_t N = options.particles > 0 ? options.particles : sc.particles;
   const unsigned threads = std::max(1u, options.threads);
   if (N > 0xffffffffull)
@@ -410,8 +480,10 @@ void check_build_memory(const Scenario& sc, const BuildOptions& options) {
                          " MiB; expected fewer particles or a larger --max-memory");
 }
 
-TriangularMdp build_mdp(const Scenario& sc, const BuildOptions& options, BuildStats* stats) {
+TriangularMdp build_mdp(const Scenario& scenario, const BuildOptions& options, BuildStats* stats) {
   const auto start = std::chrono::steady_clock::now();
+  Scenario sc = scenario;
+  sc.window = resolve_window(scenario, options);
   const std::uint64_t N = options.particles > 0 ? options.particles : sc.particles;
   const std::uint64_t seed = options.seed_set ? options.seed : sc.seed;
   const unsigned threads = std::max(1u, options.threads);
@@ -456,6 +528,12 @@ TriangularMdp build_mdp(const Scenario& sc, const BuildOptions& options, BuildSt
       });
   if (error) std::rethrow_exception(error);
   prov.timeouts = timeouts;
+  for (const MdpState& st : mdp.states())
+    if (!st.built) {
+      prov.window = window_text(sc.window);
+      if (sc.window.mode == AbstractionWindow::Mode::automatic) prov.window_epsilon = sc.window.epsilon;
+      break;
+    }
 
   if (stats) {
     stats->build_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -6,6 +6,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <optional>
+#include <string>
 
 #include "abstraction/scenario.h"
 #include "abstraction/triangular_mdp.h"
@@ -19,7 +21,16 @@ struct BuildOptions {
   unsigned threads = 1;
   bool show_progress = true;    // on stderr, when it is a terminal
   std::size_t max_memory_bytes = 0;  // refuse to build above this; 0: default_memory_cap_bytes()
+  std::optional<AbstractionWindow> window;  // --window: instead of the scenario's abstraction.window
+  std::optional<double> window_epsilon;     // --window-epsilon: instead of abstraction.window_epsilon
 };
+
+// The window build_mdp bounds the abstraction by: the scenario's, or the options' where given.
+// Throws InputError (source "command line") for an epsilon without an automatic window or out of (0, 1).
+AbstractionWindow resolve_window(const Scenario& scenario, const BuildOptions& options);
+// Parses --window: "full", "auto" or a positive integer K, with epsilon unset (NaN), so that
+// resolve_window keeps the scenario's. Throws InputError naming --window.
+AbstractionWindow parse_window(const std::string& text);
 
 struct BuildStats {
   double build_time_s = 0.0;

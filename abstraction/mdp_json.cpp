@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "abstraction/window_gap.h"
 #include "common/atomic_file.h"
 #include "common/bounded_json.h"
 #include "common/input_error.h"
@@ -41,6 +42,7 @@ ordered_json choice_json(const Choice& c, bool triangular) {
       tr.push_back({t.target, t.probability});
   }
   j["transitions"] = std::move(tr);
+  if (c.pruned > 0) j["pruned"] = c.pruned;
   if (c.spread) {
     ordered_json means = ordered_json::array();
     for (const auto& m : c.spread->outcome_mean) means.push_back({m[0], m[1], m[2]});
@@ -129,14 +131,24 @@ RewardSpread read_spread(const Reader& r, const ordered_json& js, const Choice& 
 void write_mdp_json(const TriangularMdp& mdp, std::ostream& out) {
   ordered_json root;
   root["format"] = "tradeoff-mdp";
-  root["version"] = 2;
   const MdpProvenance& p = mdp.provenance();
+  // Version 3 marks a bounded MDP (states not built, pruned mass), which a version-2 reader would
+  // take for a full one; an unbounded MDP stays version 2, byte for byte.
+  const bool bounded = p.window != "full";
+  root["version"] = bounded ? 3 : 2;
   root["provenance"] = {{"scenario_name", p.scenario_name},
                         {"scenario_hash", p.scenario_hash},
                         {"seed", p.seed},
                         {"tool_version", p.tool_version},
                         {"law_duration_s", p.law_duration_s},
                         {"timeouts", p.timeouts}};
+  if (bounded) {
+    root["provenance"]["window"] = p.window;
+    if (p.window == "auto") root["provenance"]["window_epsilon"] = p.window_epsilon;
+    // Derived from the pruned counts, for the reader of the file; read back, it is recomputed.
+    root["provenance"]["built_states"] = built_state_count(mdp) - 3;
+    root["provenance"]["worst_gap"] = worst_case_pruned_mass(mdp);
+  }
   root["waypoints"] = mdp.waypoints();
   root["particles"] = mdp.particles();
   root["initial"] = mdp.initial();
@@ -149,6 +161,7 @@ void write_mdp_json(const TriangularMdp& mdp, std::ostream& out) {
     js["i"] = st.i;
     js["j"] = st.j;
     js["reached"] = st.reached;
+    if (!st.built) js["built"] = false;
     ordered_json cs = ordered_json::array();
     for (const Choice& c : st.choices) cs.push_back(choice_json(c, mdp.is_triangular()));
     js["choices"] = std::move(cs);
@@ -172,7 +185,8 @@ TriangularMdp read_mdp_json(std::istream& in, const std::string& source) {
     r.fail("format", "expected \"tradeoff-mdp\"");
   // Version 1 is version 2 without the rewards' spread.
   const std::int64_t version = r.integer(r.get(root, "version", "(root)"), "version");
-  if (version != 1 && version != 2) r.fail("version", "expected 1 or 2 (the versions this tool reads)");
+  // Version 3 adds the bounded window: "built", "pruned" and the provenance's window.
+  if (version < 1 || version > 3) r.fail("version", "expected 1, 2 or 3 (the versions this tool reads)");
   const std::int64_t n = r.integer(r.get(root, "waypoints", "(root)"), "waypoints");
   const auto& jstates = r.get(root, "states", "(root)");
   if (!jstates.is_array()) r.fail("states", "expected an array");
@@ -208,6 +222,10 @@ TriangularMdp read_mdp_json(std::istream& in, const std::string& source) {
     st.i = static_cast<int>(r.integer(r.get(js, "i", path), path + ".i"));
     st.j = static_cast<int>(r.integer(r.get(js, "j", path), path + ".j"));
     st.reached = r.unsigned_int(r.get(js, "reached", path), path + ".reached");
+    if (version >= 3 && js.contains("built")) {
+      if (!js["built"].is_boolean()) r.fail(path + ".built", "expected true or false");
+      st.built = js["built"].get<bool>();
+    }
     const auto& jc = r.get(js, "choices", path);
     if (!jc.is_array()) r.fail(path + ".choices", "expected an array");
     for (std::size_t c = 0; c < jc.size(); ++c) {
@@ -240,6 +258,10 @@ TriangularMdp read_mdp_json(std::istream& in, const std::string& source) {
         }
         ch.transitions.push_back(tr);
       }
+      if (version >= 3 && jc[c].contains("pruned")) {
+        ch.pruned = r.unsigned_int(jc[c]["pruned"], cpath + ".pruned");
+        if (n < 0) r.fail(cpath + ".pruned", "expected pruned particles only in a triangular MDP");
+      }
       if (version >= 2 && jc[c].contains("spread")) ch.spread = read_spread(r, jc[c]["spread"], ch, cpath + ".spread");
       st.choices.push_back(std::move(ch));
     }
@@ -267,6 +289,14 @@ TriangularMdp read_mdp_json(std::istream& in, const std::string& source) {
     if (jp.contains("seed")) p.seed = r.unsigned_int(jp["seed"], "provenance.seed");
     if (jp.contains("tool_version")) p.tool_version = r.string(jp["tool_version"], "provenance.tool_version");
     if (jp.contains("timeouts")) p.timeouts = r.unsigned_int(jp["timeouts"], "provenance.timeouts");
+    if (version >= 3 && jp.contains("window")) {
+      p.window = r.string(jp["window"], "provenance.window");
+      if (p.window != "full" && p.window != "auto" &&
+          (p.window.empty() || p.window.size() > 6 || p.window.find_first_not_of("0123456789") != std::string::npos))
+        r.fail("provenance.window", "expected full, auto or a positive integer; got \"" + p.window + "\"");
+    }
+    if (version >= 3 && jp.contains("window_epsilon"))
+      p.window_epsilon = r.number(jp["window_epsilon"], "provenance.window_epsilon");
     if (jp.contains("law_duration_s")) {
       const auto& ld = jp["law_duration_s"];
       if (!ld.is_array()) r.fail("provenance.law_duration_s", "expected an array");

@@ -26,6 +26,18 @@ const char* covariance_model_name(CovarianceModel m);
 enum class BeliefModel { nominal, on_chain };
 const char* belief_model_name(BeliefModel m);
 
+// The bounded abstraction (docs/semantics.md "Bounded window"): which states s_i^j of diagonal j
+// are built. Beyond the window the off-law's survivors go to coll, so that long missions cost
+// about n K beliefs instead of n^2 / 2, and the front is a bound on the full one.
+struct AbstractionWindow {
+  enum class Mode { full, offset, automatic };
+  Mode mode = Mode::full;
+  int max_offset = 0;     // offset: build s_i^j only for i - j <= max_offset (>= 1)
+  double epsilon = 1e-3;  // automatic: stop a diagonal once its off-belief's surviving fraction < epsilon
+};
+// "full", "K" or "auto" (the spelling of `abstraction.window` and --window).
+std::string window_text(const AbstractionWindow& w);
+
 struct Point2 {
   double x_m = 0.0;
   double y_m = 0.0;
@@ -91,6 +103,7 @@ struct Scenario {
   std::uint64_t seed = 1;
   CovarianceModel covariance = CovarianceModel::per_particle;
   BeliefModel belief = BeliefModel::nominal;
+  AbstractionWindow window;
   std::vector<std::string> objectives;  // names as in pareto.csv: E_energy, P_coll, P_targ, ...
 
   int state_dim() const { return model == RobotModel::linear2d ? 2 : 4; }

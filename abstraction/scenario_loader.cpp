@@ -34,6 +34,15 @@ const char* belief_model_name(BeliefModel m) {
   return "?";
 }
 
+std::string window_text(const AbstractionWindow& w) {
+  switch (w.mode) {
+    case AbstractionWindow::Mode::full: return "full";
+    case AbstractionWindow::Mode::offset: return std::to_string(w.max_offset);
+    case AbstractionWindow::Mode::automatic: return "auto";
+  }
+  return "?";
+}
+
 const char* covariance_model_name(CovarianceModel m) {
   switch (m) {
     case CovarianceModel::per_particle: return "per-particle";
@@ -324,7 +333,7 @@ Scenario Loader::load(const YAML::Node& root) const {
            "expected at most 10^6 integration steps (" + std::string(key) + " / dt_s)");
 
   if (const YAML::Node ab = root["abstraction"]; ab.IsDefined()) {
-    check_keys(ab, "abstraction", {"particles", "seed", "covariance", "belief"});
+    check_keys(ab, "abstraction", {"particles", "seed", "covariance", "belief", "window", "window_epsilon"});
     if (ab["particles"].IsDefined()) sc.particles = count(ab["particles"], "abstraction.particles", 0xffffffffull);
     if (ab["seed"].IsDefined()) {
       const YAML::Node s = ab["seed"];
@@ -344,6 +353,29 @@ Scenario Loader::load(const YAML::Node& root) const {
       if (c == "nominal") sc.belief = BeliefModel::nominal;
       else if (c == "on-chain") sc.belief = BeliefModel::on_chain;
       else fail(ab["belief"], "abstraction.belief", "expected nominal or on-chain; got '" + c + "'");
+    }
+    if (ab["window"].IsDefined()) {
+      const YAML::Node w = ab["window"];
+      const std::string text = w.IsScalar() ? w.Scalar() : std::string();
+      if (text == "full") {
+        sc.window.mode = AbstractionWindow::Mode::full;
+      } else if (text == "auto") {
+        sc.window.mode = AbstractionWindow::Mode::automatic;
+      } else {
+        if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos)
+          fail(w, "abstraction.window", "expected full, auto or a positive integer K (build s_i^j for i - j <= K); got '" +
+                                            one_line_text(text) + "'");
+        sc.window.mode = AbstractionWindow::Mode::offset;
+        sc.window.max_offset = static_cast<int>(count(w, "abstraction.window", 100000));
+      }
+    }
+    if (ab["window_epsilon"].IsDefined()) {
+      const YAML::Node e = ab["window_epsilon"];
+      if (sc.window.mode != AbstractionWindow::Mode::automatic)
+        fail(e, "abstraction.window_epsilon", "is used only with window: auto; expected it removed or window: auto");
+      sc.window.epsilon = number(e, "abstraction.window_epsilon");
+      if (!(sc.window.epsilon > 0 && sc.window.epsilon < 1))
+        fail(e, "abstraction.window_epsilon", "expected a number in (0, 1), got " + e.Scalar());
     }
   }
 

@@ -159,6 +159,9 @@ std::optional<MdpDefect> triangular_defect(const TriangularMdp& m) {
       if (auto d = reward_defect(c, s, 0, true)) return d;
       continue;
     }
+    if (!st.built && st.reached != 0)
+      return MdpDefect{s, -1, -1, where + " is not built (beyond the window) but reached " +
+                                      std::to_string(st.reached) + " particles; expected 0"};
     // Which actions this place of the triangle offers.
     const int i = st.i, j = st.j;
     std::vector<Action> allowed;
@@ -183,6 +186,19 @@ std::optional<MdpDefect> triangular_defect(const TriangularMdp& m) {
       if (twice) return MdpDefect{s, ck, -1, std::string("a second ") + action_name(c.action) + " choice at " + where};
       twice = true;
       if (auto d = reward_defect(c, s, ck, c.action == Action::end || st.reached == 0)) return d;
+      if (c.pruned > 0) {
+        std::uint64_t to_coll = 0;
+        for (const Transition& t : c.transitions)
+          if (t.target == m.coll()) to_coll = t.count;
+        if (c.action != Action::off || st.reached == 0 || i == n ||
+            m.state(m.decision_state(i + 1, j)).built)
+          return MdpDefect{s, ck, -1, std::string("pruned particles on ") + action_name(c.action) + " at " + where +
+                                          "; expected them only on the off choice of a built state whose "
+                                          "successor s_i+1^j is not built (beyond the window)"};
+        if (c.pruned > to_coll)
+          return MdpDefect{s, ck, -1, "pruned " + std::to_string(c.pruned) + " exceeds the " + std::to_string(to_coll) +
+                                          " particles the choice sends to coll"};
+      }
       // Where this action can go.
       std::vector<StateId> targets;
       if (st.reached == 0) {
@@ -214,6 +230,10 @@ std::optional<MdpDefect> triangular_defect(const TriangularMdp& m) {
       for (std::size_t t = 0; t < c.transitions.size(); ++t) {
         const StateId to = c.transitions[t].target;
         const int ct = static_cast<int>(t);
+        if (to < m.state_count() && !m.state(to).built)
+          return MdpDefect{s, ck, ct, std::string(action_name(c.action)) + " at " + where + " goes to " +
+                                          state_name(m, to) + ", which is not built (beyond the window); expected " +
+                                          "that mass in coll, counted as pruned"};
         if (std::find(targets.begin(), targets.end(), to) == targets.end()) {
           std::string list;
           for (StateId a : targets) list += std::string(list.empty() ? "" : " or ") + state_name(m, a);

@@ -51,6 +51,10 @@ struct Choice {
   double energy_j = 0.0;                // everything: base power + localization bracket
   double energy_loc_j = 0.0;            // the localization bracket only (eq. (eloc))
   double duration_s = 0.0;
+  // Of the particles this choice sends to coll, how many survived the law and went there only
+  // because the state they reached lies beyond the bounded window (docs/semantics.md "Bounded
+  // window"). Their probability mass, pruned / N, is the gap the bound allows. 0 in full MDPs.
+  std::uint64_t pruned = 0;
   // Written by the abstraction for every choice with a non-zero reward; absent in MDPs read from
   // version-1 mdp.json or from explicit files, whose rewards then have no error bar.
   std::optional<RewardSpread> spread{};
@@ -71,6 +75,9 @@ struct MdpState {
   // Particles (of N) that reached this state in the abstraction; 0 means unreachable, and then
   // every action goes to coll with probability 1 at cost 0.
   std::uint64_t reached = 0;
+  // False for the states s_i^j beyond the bounded window: never simulated, reached by no
+  // transition, laid out as unreachable states so that the triangle keeps its indices.
+  bool built = true;
 };
 
 // Facts about how the MDP was made, carried into every exported file's header.
@@ -81,6 +88,10 @@ struct MdpProvenance {
   std::string tool_version;
   std::vector<double> law_duration_s;  // Delta t_i for i = 1..n (index 0 is law 1)
   std::uint64_t timeouts = 0;          // particles whose on-law hit timeout_s
+  // The window the abstraction was bounded by ("full", "K" or "auto") and auto's epsilon; it is
+  // recorded only when some state was left unbuilt, so that unbounded MDPs keep their files.
+  std::string window = "full";
+  double window_epsilon = 0.0;
 };
 
 // The first rule of docs/mdp-format.md an MDP breaks: where (state index, choice index or -1,

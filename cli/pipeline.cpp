@@ -7,6 +7,7 @@
 #include <ostream>
 
 #include "abstraction/mdp_json.h"
+#include "abstraction/window_gap.h"
 #include "common/atomic_file.h"
 #include "common/input_error.h"
 #include "common/progress.h"
@@ -21,6 +22,11 @@ void add_abstraction_options(po::options_description& opts, AbstractionOptions& 
       ("threads,j", po::value(&ab.threads)->default_value(0), "worker threads (0 = every core; at most 1024)")
       ("max-memory", po::value(&ab.max_memory_mb)->default_value(0),
        "refuse to allocate more than this many MiB (0 = half of physical memory)")
+      ("window", po::value(&ab.window),
+       "bound the abstraction: full, auto, or K (build s_i^j only for i - j <= K); default: the scenario's "
+       "abstraction.window (docs/semantics.md, Bounded window)")
+      ("window-epsilon", po::value(&ab.window_epsilon),
+       "with --window auto: stop a diagonal once its off-belief keeps less than this fraction (default 1e-3)")
       ("force", po::bool_switch(&ab.force), "reuse an output directory made from another scenario")
       ("quiet,q", po::bool_switch(&ab.quiet), "no progress display on stderr");
 }
@@ -54,6 +60,20 @@ BuildOptions build_options(const AbstractionOptions& ab) {
   opt.threads = resolve_threads(ab.threads);
   opt.show_progress = !ab.quiet;
   opt.max_memory_bytes = static_cast<std::size_t>(ab.max_memory_mb * 1024.0 * 1024.0);
+  if (!ab.window.empty()) opt.window = parse_window(ab.window);
+  if (!ab.window_epsilon.empty()) {
+    std::size_t used = 0;
+    double e = 0.0;
+    try {
+      e = std::stod(ab.window_epsilon, &used);
+    } catch (...) {
+      used = 0;
+    }
+    if (used == 0 || used != ab.window_epsilon.size() || !(e > 0 && e < 1))
+      throw InputError("command line", 0, "--window-epsilon",
+                       "expected a number in (0, 1); got '" + ab.window_epsilon + "'");
+    opt.window_epsilon = e;
+  }
   return opt;
 }
 }  // namespace
@@ -131,6 +151,13 @@ void print_abstraction_summary(std::ostream& out, const Scenario& sc, const Tria
   out << fmt::format("states        {}\n", mdp.state_count());
   out << fmt::format("state-actions {}\n", mdp.choice_count());
   out << fmt::format("particles     {} per belief (seed {})\n", mdp.particles(), mdp.provenance().seed);
+  if (is_bounded(mdp)) {
+    const MdpProvenance& p = mdp.provenance();
+    out << fmt::format("window        {}: {} of {} decision states built, {} pruned choices, gap at most {:.3g}\n",
+                       p.window == "auto" ? fmt::format("auto (epsilon {})", p.window_epsilon) : "K = " + p.window,
+                       built_state_count(mdp) - 3, mdp.state_count() - 3, pruned_choice_count(mdp),
+                       worst_case_pruned_mass(mdp));
+  }
   out << fmt::format("build time    {:.2f} s\n", stats.build_time_s);
   out << fmt::format("speed         {:.1f} million particle-steps/s ({} steps)\n",
                      stats.particle_steps_per_s() / 1e6, stats.particle_steps);

@@ -23,6 +23,8 @@ struct AbstractionOptions {
   double max_memory_mb = 0;     // 0: half of physical memory
   bool force = false;
   bool quiet = false;
+  std::string window;            // --window (empty: the scenario's)
+  std::string window_epsilon;    // --window-epsilon (empty: the scenario's)
   std::size_t max_memory_bytes() const;  // the cap in bytes (the default resolved)
 };
 

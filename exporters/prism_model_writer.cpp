@@ -4,6 +4,7 @@
 #include <ostream>
 #include <set>
 
+#include "abstraction/window_gap.h"
 #include "common/atomic_file.h"
 #include "exporters/text_format.h"
 
@@ -97,8 +98,12 @@ class ModelWriter {
     const std::string top = sink_ ? "SINK" : std::to_string(mdp_.state_count() - 1);
     out_ << "module mission\n";
     out_ << "  s : [0.." << top << "] init " << mdp_.initial() << ";\n";
+    if (is_bounded(mdp_))
+      out_ << "  // The states beyond the window (see the header) are not listed: no transition reaches\n"
+              "  // them, and PRISM builds only what init reaches.\n";
     for (StateId s = 0; s < mdp_.state_count(); ++s) {
       const MdpState& st = mdp_.state(s);
+      if (!st.built) continue;
       out_ << "\n  // s=" << s << "  " << state_name(mdp_, s);
       const std::string d = state_description(mdp_, s);
       if (!d.empty()) out_ << ": " << d;

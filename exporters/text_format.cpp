@@ -4,6 +4,7 @@
 #include <charconv>
 #include <system_error>
 
+#include "abstraction/window_gap.h"
 #include "common/one_line_text.h"
 
 namespace tradeoff::exporters {
@@ -49,7 +50,8 @@ std::string state_description(const TriangularMdp& mdp, StateId s) {
                   std::to_string(st.j);
   if (st.i == 0) d = "start, localized";
   if (st.i == mdp.waypoints()) d += " (last waypoint)";
-  if (st.reached == 0) d += "; reached by no particle";
+  if (!st.built) d += "; not built (beyond the window), no transition reaches it";
+  else if (st.reached == 0) d += "; reached by no particle";
   return d;
 }
 
@@ -85,6 +87,12 @@ std::vector<std::string> provenance_lines(const TriangularMdp& mdp) {
                     version);
     lines.push_back("waypoints:   n = " + std::to_string(mdp.waypoints()) +
                     " (decision points i = 0..n)");
+    if (is_bounded(mdp))
+      lines.push_back("window:      " + (p.window == "auto" ? "auto (epsilon " + format_double(p.window_epsilon) + ")"
+                                                            : "K = " + one_line_text(p.window)) +
+                      ": " + std::to_string(built_state_count(mdp) - 3) + " of " +
+                      std::to_string(mdp.state_count() - 3) +
+                      " decision states built; the off-law's survivors beyond it go to coll");
   } else {
     lines.push_back("model:       a general acyclic MDP (read from explicit files), tradeoff " +
                     version);

@@ -29,6 +29,9 @@ struct ParetoVertex {
   // The robust guarantee (solver/interval_mdp.h): P_targ's lower, the others' upper bound with
   // confidence 1 - beta; NaN without the data. Filled by make_pareto_report.
   ObjectiveValues robust_bound = ObjectiveValues::unknown();
+  // A bounded MDP's gap under this schedule: the probability of reaching a state beyond the
+  // window (abstraction/window_gap.h). 0 for a full MDP. Filled by make_pareto_report.
+  double gap = 0.0;
 };
 
 struct ParetoStats {

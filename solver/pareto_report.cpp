@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <ostream>
 
+#include "abstraction/window_gap.h"
 #include "solver/front_membership.h"
 #include "solver/robust_values.h"
 #include "solver/policy.h"
@@ -85,11 +86,12 @@ ordered_json schedule_json(const TriangularMdp& mdp, const std::vector<std::uint
   return rows;
 }
 
-ordered_json reference_json(const TriangularMdp& mdp, const ReferencePoint& r) {
+ordered_json reference_json(const TriangularMdp& mdp, const ReferencePoint& r, bool mdp_is_bounded) {
   ordered_json j;
   j["values"] = values_json(r.values);
   add_uncertainty(j, r.values, r.standard_error);
   j["robust_bound"] = values_json(r.robust_bound);
+  if (mdp_is_bounded) j["gap"] = r.gap;
   j["pareto_optimal"] = r.pareto_optimal;
   j["vertex"] = r.vertex >= 0 ? ordered_json(r.vertex + 1) : ordered_json(nullptr);
   j["schedule"] = schedule_json(mdp, r.choice);
@@ -121,6 +123,19 @@ ParetoReport make_pareto_report(const TriangularMdp& mdp, ParetoFront front, dou
     const Policy p = Policy::deterministic(mdp, v.choice);
     v.standard_error = prediction_standard_errors(mdp, p);
     if (im) v.robust_bound = robust_bounds(*im, p);
+  }
+  if (is_bounded(mdp)) {
+    WindowSummary w;
+    w.window = mdp.provenance().window;
+    w.epsilon = mdp.provenance().window_epsilon;
+    w.built_states = built_state_count(mdp) - 3;
+    w.decision_states = mdp.state_count() - 3;
+    w.pruned_choices = pruned_choice_count(mdp);
+    w.worst_gap = worst_case_pruned_mass(mdp);
+    r.window = w;
+    for (ParetoVertex& v : r.front.vertices) v.gap = pruned_mass(mdp, v.choice);
+    for (auto* ref : {&r.sigma_on, &r.sigma_off})
+      if (*ref) (*ref)->gap = pruned_mass(mdp, (*ref)->choice);
   }
   return r;
 }
@@ -183,6 +198,14 @@ std::string pareto_table(const ParetoReport& report, double min_p_targ) {
   };
   if (report.sigma_on && report.sigma_off)
     out += fmt::format("sigma_on: {}; sigma_off: {}\n", status(*report.sigma_on), status(*report.sigma_off));
+  if (const auto& w = report.window) {
+    double most = 0.0;
+    for (const ParetoVertex& v : f.vertices) most = std::max(most, v.gap);
+    out += fmt::format("bounded window {}: {} of {} states built; gap at most {} over these vertices, {} under any "
+                       "schedule (P_targ and P_coll are bounds within it)\n",
+                       w->window == "auto" ? fmt::format("auto (epsilon {})", w->epsilon) : "K = " + w->window,
+                       w->built_states, w->decision_states, plain_decimal(most, 3), plain_decimal(w->worst_gap, 3));
+  }
   if (!f.stats.complete) out += "warning: the vertex cap stopped the refinement; the front is incomplete\n";
   return out;
 }
@@ -201,6 +224,7 @@ void write_pareto_csv(const ParetoReport& report, std::ostream& out) {
     for (Objective o : f.objectives)
       out << ',' << objective_name(o) << "_se," << objective_name(o) << "_ci95_low," << objective_name(o)
           << "_ci95_high";
+  if (report.window) out << ",gap";
   out << '\n';
   for (std::size_t v = 0; v < f.vertices.size(); ++v) {
     const ParetoVertex& pv = f.vertices[v];
@@ -212,6 +236,7 @@ void write_pareto_csv(const ParetoReport& report, std::ostream& out) {
       out << ',' << plain_decimal_or_empty(pv.standard_error.get(o)) << ',' << plain_decimal_or_empty(iv.low) << ','
           << plain_decimal_or_empty(iv.high);
     }
+    if (report.window) out << ',' << plain_decimal(pv.gap);
     out << '\n';
   }
 }
@@ -241,6 +266,13 @@ void write_pareto_json(const ParetoReport& report, const TriangularMdp& mdp, std
                       {"optimum", values_json(report.robust->optimum)}};
   else
     root["robust"] = nullptr;
+  if (const auto& w = report.window)
+    root["window"] = {{"window", w->window},
+                      {"epsilon", w->epsilon},
+                      {"decision_states", w->decision_states},
+                      {"built_states", w->built_states},
+                      {"pruned_choices", w->pruned_choices},
+                      {"worst_gap", w->worst_gap}};
   ordered_json vertices = ordered_json::array();
   const Objective fourth = fourth_column(f);
   for (std::size_t v = 0; v < f.vertices.size(); ++v) {
@@ -249,6 +281,7 @@ void write_pareto_json(const ParetoReport& report, const TriangularMdp& mdp, std
     j["values"] = values_json(f.vertices[v].values);
     add_uncertainty(j, f.vertices[v].values, f.vertices[v].standard_error);
     j["robust_bound"] = values_json(f.vertices[v].robust_bound);
+    if (report.window) j["gap"] = f.vertices[v].gap;
     if (report.sigma_on && report.sigma_on->values.energy_j > 0.0) {
       const ObjectiveValues& on = report.sigma_on->values;
       j["saved_percent_vs_sigma_on"] = {
@@ -263,8 +296,9 @@ void write_pareto_json(const ParetoReport& report, const TriangularMdp& mdp, std
     vertices.push_back(std::move(j));
   }
   root["vertices"] = std::move(vertices);
-  root["sigma_on"] = report.sigma_on ? reference_json(mdp, *report.sigma_on) : ordered_json(nullptr);
-  root["sigma_off"] = report.sigma_off ? reference_json(mdp, *report.sigma_off) : ordered_json(nullptr);
+  const bool bounded = report.window.has_value();
+  root["sigma_on"] = report.sigma_on ? reference_json(mdp, *report.sigma_on, bounded) : ordered_json(nullptr);
+  root["sigma_off"] = report.sigma_off ? reference_json(mdp, *report.sigma_off, bounded) : ordered_json(nullptr);
   out << root.dump(1) << '\n';
 }
 

@@ -22,6 +22,7 @@ struct ReferencePoint {
   ObjectiveValues standard_error = ObjectiveValues::unknown();  // solver/prediction_error.h
   ObjectiveValues robust_bound = ObjectiveValues::unknown();    // solver/interval_mdp.h
   std::vector<std::uint8_t> choice;  // per MDP state id
+  double gap = 0.0;                  // mass beyond the window (bounded MDPs)
   bool pareto_optimal = false;
   int vertex = -1;  // index into front.vertices, -1 if not a vertex
 };
@@ -35,10 +36,20 @@ struct RobustSummary {
 
 inline constexpr double kDefaultRobustBeta = 0.05;
 
+// A bounded abstraction (docs/semantics.md "Bounded window"): which window, how much was built,
+// and the most probability any schedule can lose beyond it.
+struct WindowSummary {
+  std::string window;   // "K" or "auto"
+  double epsilon = 0.0; // auto's threshold; 0 otherwise
+  std::size_t built_states = 0, decision_states = 0, pruned_choices = 0;
+  double worst_gap = 0.0;
+};
+
 struct ParetoReport {
   ParetoFront front;
   std::optional<RobustSummary> robust;  // absent when the MDP carries no counts or spread
   std::optional<ReferencePoint> sigma_on, sigma_off;  // triangular MDPs only
+  std::optional<WindowSummary> window;                // bounded MDPs only
   std::string scenario_name, scenario_hash;
 };
 

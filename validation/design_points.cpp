@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fmt/format.h>
 
+#include "abstraction/window_gap.h"
 #include "solver/robust_values.h"
 #include "solver/pareto_front.h"
 #include "solver/policy.h"
@@ -25,6 +26,7 @@ DesignPoint from_policy(const TriangularMdp& mdp, const IntervalMdp* imdp, std::
   p.values = prediction.value;
   p.standard_error = prediction.se;
   if (imdp) p.robust_bound = robust_bounds(*imdp, written);
+  p.gap = pruned_mass(mdp, [&](StateId s, std::size_t k) { return written.probability(s, k); });
   return p;
 }
 

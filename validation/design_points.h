@@ -26,6 +26,7 @@ struct DesignPoint {
   // With confidence 1 - beta: P_targ at least, the others at most (solver/interval_mdp.h).
   ObjectiveValues robust_bound = ObjectiveValues::unknown();  // the schedule on a second, independent MDP (`--held-out`)
   bool feasible = true;     // false: the query was infeasible and this is the closest point
+  double gap = 0.0;         // a bounded MDP's mass beyond the window under this schedule
 };
 
 struct DesignOptions {

@@ -126,6 +126,21 @@ std::string run_report_markdown(const RunReportInput& in) {
                                                : (rep.sigma_on->pareto_optimal ? "Pareto optimal" : "dominated"),
                      rep.sigma_off->vertex >= 0 ? fmt::format("vertex {}", rep.sigma_off->vertex + 1)
                                                 : (rep.sigma_off->pareto_optimal ? "Pareto optimal" : "dominated"));
+  if (const auto& w = rep.window) {
+    double most = 0.0;
+    for (const ParetoVertex& v : rep.front.vertices) most = std::max(most, v.gap);
+    s += fmt::format("- bounded window {}: {} of {} decision states built ({} pruned choices); the gap, the probability "
+                     "of reaching a state not built, is at most {} under any schedule and {} over the Pareto vertices. "
+                     "P_targ is a lower and P_coll an upper bound on the full MDP's, each within the schedule's gap; "
+                     "E_energy and E_duration leave out what the pruned robots would spend after the window "
+                     "(docs/semantics.md, Bounded window)\n",
+                     w->window == "auto" ? fmt::format("auto (epsilon {})", w->epsilon) : "K = " + w->window,
+                     w->built_states, w->decision_states, w->pruned_choices, plain_decimal(w->worst_gap, 3),
+                     plain_decimal(most, 3));
+    s += "- gap of the validated schedules:";
+    for (const DesignPoint& p : d.points) s += fmt::format(" {} {};", p.name, plain_decimal(p.gap, 3));
+    s.back() = '\n';
+  }
   s += "\n## Pareto front (the paper's Table I)\n\n";
   s += "Each row is evaluated exactly on the MDP under that row's schedule; ± is the prediction's standard "
        "error from the particles per belief (docs/uncertainty.md); \"saved\" is 100 x (1 - v / v(sigma_on)).\n\n";

@@ -10,6 +10,7 @@ tradeoff_test(covariance_lanes_test covariance_lanes_test.cpp tradeoff_abstracti
 tradeoff_test(law_simulator_test law_simulator_test.cpp tradeoff_abstraction)
 tradeoff_test(nominal_chain_test nominal_chain_test.cpp tradeoff_abstraction)
 tradeoff_test(kernel_isa_test kernel_isa_test.cpp tradeoff_abstraction)
+tradeoff_test(bounded_window_test bounded_window_test.cpp tradeoff_abstraction)
 
 # The kernel is compiled once per instruction set: if one of those builds emitted an out-of-line
 # copy of an inline function (a weak symbol), the linker could keep that copy for the whole

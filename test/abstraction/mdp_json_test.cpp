@@ -68,7 +68,7 @@ TEST(MdpJson, ReadsVersionOneWithoutTheSpread) {
   const TriangularMdp back = read_mdp_json(in, "v1.json");
   EXPECT_FALSE(back.state(0).choices[0].spread.has_value());
   EXPECT_EQ(back.state(0).choices[0].energy_j, 10.5);
-  EXPECT_NE(reader_error(replace_once(a.str(), "\"version\": 2", "\"version\": 3")).find("expected 1 or 2"),
+  EXPECT_NE(reader_error(replace_once(a.str(), "\"version\": 2", "\"version\": 4")).find("expected 1, 2 or 3"),
             std::string::npos);
 }
 

@@ -1,5 +1,6 @@
 tradeoff_test(solver_pareto_front_test pareto_front_test.cpp tradeoff_solver)
 tradeoff_test(solver_brute_force_test brute_force_test.cpp tradeoff_solver)
+tradeoff_test(solver_bounded_front_test bounded_front_test.cpp tradeoff_solver)
 tradeoff_test(solver_query_test query_test.cpp tradeoff_solver)
 tradeoff_test(solver_schedule_test schedule_test.cpp tradeoff_solver)
 tradeoff_test(solver_compiled_mdp_test compiled_mdp_test.cpp tradeoff_solver)
