@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <ostream>
 
+#include "abstraction/window_gap.h"
 #include "common/atomic_file.h"
 #include "exporters/text_format.h"
 
@@ -65,8 +66,11 @@ void write_robust_model(const IntervalMdp& imdp, const std::vector<FixedSchedule
   out << "\nmodule mission\n";
   out << "  s : [0.." << mdp.state_count() - 1 << "] init " << mdp.initial() << ";\n";
   out << "  a : [0.." << most_choices(mdp) << "] init 0;  // 0: deciding; k: choice k picked (sched > 0)\n";
+  if (is_bounded(mdp))
+    out << "  // The states beyond the window are not listed: no transition reaches them.\n";
   for (StateId s = 0; s < mdp.state_count(); ++s) {
     const MdpState& st = mdp.state(s);
+    if (!st.built) continue;
     out << "\n  // s=" << s << "  " << state_name(mdp, s);
     const std::string d = state_description(mdp, s);
     if (!d.empty()) out << ": " << d;

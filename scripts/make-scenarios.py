@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Writes the six case-study scenarios of scenarios/ from a compact geometric description.
+"""Writes the six case-study scenarios of scenarios/, and the warehouse patrol, from a compact
+geometric description.
 
 Each route is a polyline of straight legs from the start to a point inside the target; the
 waypoints are spaced as evenly as the legs allow, every leg end being one. Close passes are built
@@ -209,10 +210,14 @@ trajectory:
 {waypoints_yaml(wps)}
 localization_module: {{boot_time_s: 5.0, boot_energy_j: 40.0, on_power_w: 8.0}}
 power: {{base_w: 42.0}}
-abstraction: {{particles: 10000, seed: 1}}
+{ON_CHAIN_ABSTRACTION}
 objectives: [P_targ, P_coll, E_energy]
 """
 
+
+# The shipped unicycle and rover scenarios build B~_i from the on-law's surviving particles.
+ON_CHAIN_ABSTRACTION = ("abstraction: {particles: 10000, seed: 1, belief: on-chain}  "
+                        "# B~_i where the on-law leaves its robots (docs/validation.md)")
 
 UNICYCLE_CONTROLLER = """  v_min_mps: 0.05
   eps_mean_m: 0.003           # trigger: the estimate within 3 mm of the waypoint ...
@@ -359,9 +364,126 @@ trajectory:
 {waypoints_yaml(wps)}
 localization_module: {{boot_time_s: 5.0, boot_energy_j: 40.0, on_power_w: 8.0}}
 power: {{base_w: 40.0}}
-abstraction: {{particles: 10000, seed: 1}}
+{ON_CHAIN_ABSTRACTION}
 objectives: [P_targ, P_coll, E_energy]
 """
+
+
+# The warehouse patrol (a unicycle like the paper's Sec. VI-A, on a longer route): a 30 m x 20 m
+# floor with nine shelf racks in a row, standing north-south, the eight aisles between them
+# W_AISLE_M wide, and cross aisles at both ends. The route starts at the loading dock (south-west),
+# runs up aisle 1, across the north end of rack 1, down aisle 2, across the south end of rack 2,
+# ... down aisle 8, and east along the dock to the charger (the target). It keeps to the middle
+# of every aisle and rounds every rack end by a corner-cutting chord (`corner_cut`); the racks,
+# not single corners, are what make the patrol hard for a robot without localization.
+W_BOUNDS = (0.0, 30.0, 0.0, 20.0)
+W_RACKS = 9
+W_RACK_X0_M = 4.0        # west face of the first rack
+W_RACK_DEPTH_M = 1.0     # a back-to-back pair of shelves
+W_RACK_Y_M = (3.0, 17.0)  # the racks' south and north ends: 3 m cross aisles at both walls
+W_AISLE_M = 1.4          # between two racks; the route runs in the middle
+W_CUT_CLEAR_M = 0.7      # the corner chords pass this far from the rack corners
+W_START = (2.0, 2.3)
+W_TARGET = (27.0, 2.3)
+W_TARGET_HALF_M = 0.12
+W_N = 300
+# Calibrated so that a robot without localization rarely gets far down an aisle while one with it
+# passes them all (docs/scenarios.md): ten times the process noise of the paper's unicycle, and
+# an odometry that carries almost no position information, so the off-belief drifts into the
+# racks within about 20 waypoints; the triggers are looser than the other unicycles' 3 mm, which
+# an estimate this noisy rarely meets before the timeout.
+W_SIGMA_W = 0.1
+W_ODOMETRY_SIGMA = 8.0
+W_LOCALIZATION_SIGMA = 0.03
+W_EPS_MEAN_M = 0.03
+W_EPS_VAR = 1.0e-3
+
+
+def warehouse_field():
+    pitch = W_RACK_DEPTH_M + W_AISLE_M
+    y0, y1 = W_RACK_Y_M
+    racks = [(f"rack-{k}", rect(W_RACK_X0_M + k * pitch, y0, W_RACK_X0_M + k * pitch + W_RACK_DEPTH_M, y1))
+             for k in range(W_RACKS)]
+    return {"bounds": W_BOUNDS, "obstacles": racks}
+
+
+def warehouse_route(ws):
+    o, c = W_AISLE_M / 2, W_CUT_CLEAR_M
+    E, N, S = (1, 0), (0, 1), (0, -1)
+    racks = [poly for _, poly in ws["obstacles"]]
+    legs = []
+
+    def turn(corner, u, v):
+        a, b = corner_cut(corner, u, v, o, c)
+        legs.extend([a, one(b)])
+
+    # East along the dock under rack 0, north into aisle 1 round rack 0's south-east corner.
+    turn(racks[0][1], E, N)
+    for k in range(1, W_RACKS):
+        r = racks[k]
+        if k % 2 == 1:  # up aisle k, over rack k's north end, down aisle k+1
+            turn(r[3], N, E)
+            turn(r[2], E, S)
+        else:           # down aisle k, under rack k's south end, up aisle k+1
+            turn(r[0], S, E)
+            turn(r[1], E, N)
+    # The last turn is not taken: down the last aisle, round the last rack's south-west corner and
+    # east along the dock to the charger.
+    legs = legs[:-2]
+    legs.append(W_TARGET)
+    return legs
+
+
+def warehouse_yaml(ws, wps, length):
+    cx, cy = W_TARGET
+    h = W_TARGET_HALF_M
+    heading = math.atan2(wps[0][1] - W_START[1], wps[0][0] - W_START[0])
+    x0, x1, y0, y1 = ws["bounds"]
+    n_aisles = len(ws["obstacles"]) - 1
+    about = "\n".join(textwrap.wrap(
+        f"warehouse-patrol: second-order unicycle (paper Sec. VI-A), route patrolling a "
+        f"{x1 - x0:g} m x {y1 - y0:g} m warehouse: from the loading dock up and down the "
+        f"{n_aisles} aisles ({W_AISLE_M:g} m wide) between {len(ws['obstacles'])} shelf racks, "
+        f"rounding the rack ends, then along the dock to the charger.",
+        96, initial_indent="# ", subsequent_indent="# ", break_on_hyphens=False))
+    return f"""{about}
+# {len(wps)} waypoints, {length / len(wps):.3f} m apart on average along a {length:.2f} m route.
+# Generated by scripts/make-scenarios.py; docs/scenarios.md gives the geometry and calibration.
+name: warehouse-patrol
+model: unicycle
+dt_s: 0.03125                 # 32 steps/s; both sensors at 16 Hz measure every 2 steps
+process_noise:
+  sigma_w: {fmt(W_SIGMA_W)}
+sensors:
+  odometry: {{sigma: {fmt(W_ODOMETRY_SIGMA)}, rate_hz: 16}}
+  localization: {{sigma: {fmt(W_LOCALIZATION_SIGMA)}, rate_hz: 16}}
+controller:
+  gains: {{k1: 1.0, k2: 2.236, k3: 1.0, k4: 2.236}}
+  v_min_mps: 0.05
+{"  eps_mean_m: " + fmt(W_EPS_MEAN_M):<30}# trigger: the estimate within {W_EPS_MEAN_M * 100:g} cm of the waypoint ...
+{"  eps_var: " + sci(W_EPS_VAR):<30}# ... and P within {sci(W_EPS_VAR)} of Q_i
+  timeout_s: 150
+  reach_radius_m: 0.06        # Delta t_i: the noise-free loop enters 6 cm of the waypoint
+workspace:
+  bounds: {{x_min_m: {x0:g}, x_max_m: {x1:g}, y_min_m: {y0:g}, y_max_m: {y1:g}}}
+  obstacles:
+{obstacles_yaml(ws['obstacles'])}
+  target: {poly_yaml(rect(cx - h, cy - h, cx + h, cy + h))}
+trajectory:
+  initial_state: [{fmt(W_START[0])}, {fmt(W_START[1])}, 0.0, {heading:.4f}]   # x1_m, x2_m, v_mps, theta_rad (facing waypoint 1)
+  waypoints:
+{waypoints_yaml(wps)}
+localization_module: {{boot_time_s: 5.0, boot_energy_j: 40.0, on_power_w: 8.0}}
+power: {{base_w: 42.0}}
+{WAREHOUSE_ABSTRACTION}
+objectives: [P_targ, P_coll, E_energy]
+"""
+
+
+# 300 waypoints: the abstraction builds each diagonal only while its off-belief keeps at least
+# window_epsilon of its particles (docs/scenarios.md, "The warehouse patrol").
+WAREHOUSE_ABSTRACTION = ("abstraction: {particles: 10000, seed: 1, belief: on-chain, window: auto, "
+                         "window_epsilon: 1.0e-3}")
 
 
 # ---------------------------------------------------------------------------------------------
@@ -371,6 +493,12 @@ objectives: [P_targ, P_coll, E_energy]
 def fmt(v):
     s = f"{v:.3f}".rstrip("0")
     return s + "0" if s.endswith(".") else s
+
+
+def sci(v):
+    """1.0e-3 style, as the other scenarios write eps_var."""
+    m, e = f"{v:.1e}".split("e")
+    return f"{m}e{int(e)}"
 
 
 def poly_yaml(poly):
@@ -428,6 +556,10 @@ def main(argv):
     wps, length = legs_to_waypoints(R_START, R_LEGS, R_N)
     report("rover", ws, R_START, wps, radius=math.hypot(0.9, 0.8) / 2)
     files["rover"] = rover_yaml(ws, wps, length)
+    ws = warehouse_field()
+    wps, length = legs_to_waypoints(W_START, warehouse_route(ws), W_N)
+    report("warehouse-patrol", ws, W_START, wps)
+    files["warehouse-patrol"] = warehouse_yaml(ws, wps, length)
     if check:
         return 0
     for name, text in files.items():

@@ -78,6 +78,17 @@ Interval mean_of(const std::vector<double>& v) {
   return mean_interval(mean, ss, v.size());
 }
 
+// Steps between two recorded trajectory points: record_interval_s, widened on long missions so
+// that a run's nominal duration gives at most kMaxNominalTracePoints points (the figures of a
+// 300-waypoint patrol stay a few MB; every shipped paper scenario keeps the plain interval).
+constexpr double kMaxNominalTracePoints = 1000.0;
+int trace_decimation(const Scenario& sc, const SimulationSetup& setup, const MonteCarloOptions& options) {
+  double nominal_steps = 0.0;
+  for (const NominalLaw& law : setup.chain.laws) nominal_steps += static_cast<double>(law.delta_steps);
+  const double plain = std::max(1.0, std::round(options.record_interval_s / sc.dt_s));
+  return static_cast<int>(std::min(1e6, std::max(plain, std::ceil(nominal_steps / kMaxNominalTracePoints))));
+}
+
 }  // namespace
 
 std::size_t estimate_validation_memory_bytes(const Scenario& sc, const SimulationSetup& setup,
@@ -88,7 +99,7 @@ std::size_t estimate_validation_memory_bytes(const Scenario& sc, const Simulatio
   double steps = setup.boot_steps;
   const double timeout_steps = sc.controller.timeout_s / sc.dt_s;
   for (const NominalLaw& law : setup.chain.laws) steps += std::max<double>(law.delta_steps, timeout_steps) + setup.boot_steps;
-  const double decimation = std::max(1.0, std::round(options.record_interval_s / sc.dt_s));
+  const double decimation = trace_decimation(sc, setup, options);
   const double recorded = static_cast<double>(std::min<std::uint64_t>(options.recorded_runs, options.runs));
   const double traces = recorded * (steps / decimation + 2.0) * sizeof(TrajectoryPoint);
   const double blocks = static_cast<double>(std::max(1u, options.threads)) * (1u << 20);  // 512 robots' lanes
@@ -120,7 +131,7 @@ ValidationResult run_monte_carlo(const Scenario& sc, const SimulationSetup& setu
   res.predicted = predicted;
   const std::size_t recorded = static_cast<std::size_t>(std::min<std::uint64_t>(options.recorded_runs, R));
   res.trajectories.resize(recorded);
-  const int decimation = std::max(1, static_cast<int>(std::lround(options.record_interval_s / sc.dt_s)));
+  const int decimation = trace_decimation(sc, setup, options);
 
   Progress::set_enabled(options.show_progress);
   Progress progress("validation: robots simulated", R, "runs");

@@ -25,7 +25,9 @@ struct MonteCarloOptions {
   std::uint64_t seed = 1;
   unsigned threads = 1;
   std::size_t recorded_runs = 100;  // trajectories kept for the figures (the first runs)
-  double record_interval_s = 0.25;  // trajectory decimation: one point per this much time (whole steps)
+  // Trajectory decimation: one point per this much time (whole steps), or per 1/1000 of the
+  // mission's nominal duration where that is longer (long missions).
+  double record_interval_s = 0.25;
   bool show_progress = false;
   std::size_t max_memory_bytes = 0;  // refuse above this (--max-memory); 0: half of physical memory
 };

@@ -49,7 +49,10 @@ TEST_P(ShippedScenarios, SigmaOffIsAVertexAndSigmaOnCanBeMatchedCheaper) {
   const QueryResult best = solve_query(mdp, q);
   ASSERT_EQ(best.status, QueryStatus::optimal);
   EXPECT_LE(best.values.energy_j, r.sigma_on->values.energy_j + 1e-9);
-  if (sc.model != RobotModel::rover) {
+  // The paper's unicycle and hardware cases save energy at sigma_on's safety; the rover may not,
+  // and neither may the warehouse patrol, where every stretch without localization in an aisle
+  // costs collisions (docs/scenarios.md): there sigma_on is a vertex.
+  if (sc.model != RobotModel::rover && sc.name != "warehouse-patrol") {
     EXPECT_LT(best.values.energy_j, r.sigma_on->values.energy_j);
     EXPECT_FALSE(r.sigma_on->pareto_optimal) << "sigma_on should be dominated";
   }
