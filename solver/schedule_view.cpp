@@ -31,6 +31,11 @@ std::string schedule_trajectory_view(const TriangularMdp& mdp, const Schedule& s
   std::string offs, boots;
   int randomized_on_path = 0;
   while (true) {
+    if (!mdp.state(mdp.decision_state(i, j)).built) {
+      out += fmt::format("{:>4} {:>4}  {:<28} {}\n", i, j, "-",
+                         "beyond the bounded window (not built): the MDP counts these robots as collided");
+      break;
+    }
     const Action a = schedule.likeliest(i, j);
     std::string action = action_name(a);
     if (!schedule.is_deterministic(i, j)) {
@@ -54,7 +59,8 @@ std::string schedule_trajectory_view(const TriangularMdp& mdp, const Schedule& s
         break;
       case Action::sbo: {
         const int m = sbo_target(mdp, mdp.decision_state(i, j));
-        what = fmt::format("localization started after waypoint {}: boots, on again at waypoint {}", i, m);
+        what = m >= 0 ? fmt::format("localization started after waypoint {}: boots, on again at waypoint {}", i, m)
+                      : fmt::format("localization started after waypoint {}: boots (no particle survives it)", i);
         boots += fmt::format(" {}", i);
         ni = nj = m;
         break;

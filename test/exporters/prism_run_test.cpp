@@ -5,6 +5,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -205,6 +206,64 @@ TEST_P(RealPrism, PrismGamesComputesTheParetoSetsAndTheSingleObjective) {
       EXPECT_NEAR(number(r[0]), test::optimal_value(GetParam().mdp(), GetParam().mdp().targ(), test::Optimum::max), 1e-9);
     }
   }
+}
+
+// The shipped 300-waypoint patrol, bounded by its automatic window (docs/semantics.md): its
+// model.prism loads in PRISM's explicit engine (the symbolic one builds the 11,000-command module
+// for longer than a test may take; docs/exporters.md) and its explicit files import; both give
+// the backward pass's optima, and PRISM builds exactly the states that init reaches.
+TEST(LongMissionInPrism, BoundedWarehouseLoadsAsModelAndAsExplicitFiles) {
+  const std::string prism = find_prism(false);
+  if (prism.empty()) TRADEOFF_SKIP_WITHOUT_PRISM("PRISM not found: set TRADEOFF_PRISM to its bin/prism (or put it in PATH)");
+  BuildOptions opt;
+  opt.particles = 200;
+  opt.threads = 2;
+  opt.show_progress = false;
+  const TriangularMdp mdp = build_mdp(load_scenario(std::string(TRADEOFF_SOURCE_DIR) + "/scenarios/warehouse-patrol.yaml"), opt);
+  ASSERT_EQ(mdp.waypoints(), 300);
+  ASSERT_LT(mdp.states().size() / 4, mdp.state_count() - std::count_if(mdp.states().begin(), mdp.states().end(),
+                                                                        [](const MdpState& st) { return st.built; }))
+      << "the window should leave most of the triangle unbuilt";
+  const std::string dir = test::temp_dir("prism-warehouse");
+  export_all(mdp, dir, ExportFormats::all(), ExportOptions{});
+  // The explicit engine has no multi-objective queries for MDPs, so model.prism gets the
+  // single-objective reward until the mission is over; the imported files go to the default
+  // engine, multi() and all.
+  std::ofstream(dir + "/single.props") << "Pmax=? [ F \"targ\" ]\nPmin=? [ F \"coll\" ]\nR{\"energy\"}min=? [ F (\"coll\" | \"targ\" | \"free\") ]\n";
+  std::ofstream(dir + "/multi.props") << "Pmax=? [ F \"targ\" ]\nPmin=? [ F \"coll\" ]\nmulti(R{\"energy\"}min=? [ C ])\n";
+  // The states init reaches through transitions of positive probability.
+  std::vector<bool> seen(mdp.state_count(), false);
+  std::vector<StateId> stack = {mdp.initial()};
+  seen[mdp.initial()] = true;
+  std::size_t reachable = 1;
+  while (!stack.empty()) {
+    const StateId s = stack.back();
+    stack.pop_back();
+    for (const Choice& c : mdp.state(s).choices)
+      for (const Transition& t : c.transitions)
+        if (t.count > 0 && !seen[t.target]) {
+          seen[t.target] = true;
+          ++reachable;
+          stack.push_back(t.target);
+        }
+  }
+  const StateId none = static_cast<StateId>(mdp.state_count());
+  auto check = [&](const std::string& log, std::size_t states) {
+    EXPECT_THAT(error_lines(log), ::testing::IsEmpty()) << log;
+    EXPECT_NE(log.find("States:      " + std::to_string(states) + " "), std::string::npos) << log;
+    const auto r = results(log);
+    ASSERT_EQ(r.size(), 3u) << log;
+    EXPECT_NEAR(number(r[0]), test::optimal_value(mdp, mdp.targ(), test::Optimum::max), 1e-9);
+    EXPECT_NEAR(number(r[1]), test::optimal_value(mdp, mdp.coll(), test::Optimum::min), 1e-9);
+    EXPECT_NEAR(number(r[2]), test::optimal_value(mdp, none, test::Optimum::min, test::energy_of),
+                1e-9 * test::optimal_value(mdp, none, test::Optimum::min, test::energy_of));
+  };
+  // model.prism has SINK besides the MDP's states.
+  check(run_prism(prism, dir, {"model.prism", "single.props", "-explicit"}), reachable + 1);
+  check(run_prism(prism, dir,
+                  {"-importmodel", "model.tra,sta,lab", "-importtransrewards", "model-energy.trew", "-importtransrewards",
+                   "model-energy_loc.trew", "-importtransrewards", "model-duration.trew", "multi.props"}),
+        reachable);
 }
 
 INSTANTIATE_TEST_SUITE_P(Exported, RealPrism, ::testing::ValuesIn(kCases),

@@ -13,6 +13,8 @@
 #include "solver/pareto_front.h"
 #include "solver/pareto_report.h"
 #include "solver/policy.h"
+#include "solver/schedule.h"
+#include "solver/schedule_view.h"
 
 namespace tradeoff {
 namespace {
@@ -94,6 +96,23 @@ INSTANTIATE_TEST_SUITE_P(ShippedScenarios, BoundedFront,
                              if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
                            return s;
                          });
+
+// The schedule's path view stops where the window does, instead of following unbuilt states.
+TEST(BoundedSchedule, PathViewStopsAtTheWindow) {
+  const Scenario sc = load_scenario(std::string(TRADEOFF_SOURCE_DIR) + "/scenarios/tiny.yaml");
+  BuildOptions o;
+  o.particles = 100;
+  o.show_progress = false;
+  o.window = parse_window("2");
+  const TriangularMdp mdp = build_mdp(sc, o);
+  const ParetoReport r = make_pareto_report(mdp, compute_pareto_front(mdp, scenario_objectives(sc)));
+  ASSERT_TRUE(r.sigma_off.has_value());
+  const std::string view =
+      schedule_trajectory_view(mdp, schedule_from_policy(mdp, Policy::deterministic(mdp, r.sigma_off->choice)));
+  EXPECT_NE(view.find("   3    0  -"), std::string::npos) << view;
+  EXPECT_NE(view.find("beyond the bounded window"), std::string::npos) << view;
+  EXPECT_EQ(view.find("waypoint -1"), std::string::npos) << view;
+}
 
 }  // namespace
 }  // namespace tradeoff
