@@ -60,7 +60,9 @@ FORCE:
 # prism-models/<scenario>/: the exported PRISM / PRISM-games models, properties and explicit files
 # of every shipped scenario at its default settings (see prism-models/README.md). Deterministic:
 # `make models-check` regenerates them and fails if they differ from the committed files.
-MODEL_SCENARIOS := $(basename $(notdir $(wildcard scenarios/*.yaml)))
+# The 300-waypoint warehouse-patrol is left out: 21 MB of files, and a model.prism that PRISM's
+# symbolic engines (the GUI's default) take longer to build than anyone waits (docs/exporters.md).
+MODEL_SCENARIOS := $(filter-out warehouse-patrol,$(basename $(notdir $(wildcard scenarios/*.yaml))))
 .PHONY: models models-check
 models: $(TRADEOFF)
 	@for s in $(MODEL_SCENARIOS); do \

@@ -427,8 +427,9 @@ std::size_t estimate_build_memory_bytes(const Scenario& sc, std::uint64_t partic
   const std::size_t chain =
       sc.belief == BeliefModel::on_chain ? static_cast<std::size_t>(n + 1) * belief + static_cast<std::size_t>(n) * ledger : 0;
   // Per state: its choices in the MDP and, the larger part, the JSON tree write_mdp_json builds
-  // (measured: 540 MB resident for warehouse-patrol's 45,454 states at 10^4 particles).
-  return (static_cast<std::size_t>(threads) * per_particle + chain) * particles + states * 1500;
+  // (measured: 540 MB resident for warehouse-patrol's 45,454 states at 10^4 particles, 564 MB
+  // for its whole run; the estimate is 557 MiB).
+  return (static_cast<std::size_t>(threads) * per_particle + chain) * particles + states * 2000;
 }
 
 AbstractionWindow parse_window(const std::string& text) {
