@@ -462,3 +462,23 @@
   parser: games_pareto
   file: outg.log
   stderr: [outg.log, ':60:', field 'Pareto set', 'expected ''[''']
+- name: yaml-window-zero
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [scenario.yaml, ':28:', abstraction.window, expected a positive integer]
+- name: yaml-window-epsilon-without-auto
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [scenario.yaml, ':28:', abstraction.window_epsilon, 'window: auto']
+- name: cli-window-not-a-window
+  args: [run, '{case}/scenario.yaml', -o, '{out}', -q, --window, wide]
+  exit: 2
+  stderr: [field '--window', 'expected full, auto or an integer K', "got 'wide'"]
+- name: cli-window-epsilon-without-auto
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q, --window, '4', --window-epsilon, '0.01']
+  exit: 2
+  stderr: [field '--window-epsilon', is used only with an automatic window]
+- name: mdp-json-into-unbuilt-state
+  args: [pareto, '{case}/mdp.json', -o, '{out}', -q]
+  exit: 2
+  stderr: [mdp.json, 'states[1].choices[1].transitions[0]', which is not built (beyond the window)]
