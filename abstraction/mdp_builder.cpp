@@ -4,8 +4,8 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <limits>
 #include <condition_variable>
+#include <limits>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
@@ -201,8 +201,6 @@ class DiagonalBuilder {
   }
 
  private:
-  // The `on` action at s_i^i: law i+1 on all N particles of `c` with localization on until its
-  // trigger, on the streams of (j = i, i, on). Returns the particle-steps; `ledger` holds the rest.
   // Whether s_i^j with i - j = `offset` lies beyond the window, its off-belief having kept
   // `surviving` of the particles that left s_j^j.
   bool outside_window(int offset, double surviving) const {
@@ -214,6 +212,8 @@ class DiagonalBuilder {
     return false;
   }
 
+  // The `on` action at s_i^i: law i+1 on all N particles of `c` with localization on until its
+  // trigger, on the streams of (j = i, i, on). Returns the particle-steps; `ledger` holds the rest.
   std::uint64_t run_on_law(BeliefParticles& c, int i, ParticleLedger& ledger, std::uint64_t& timeouts) const {
     std::vector<std::uint32_t> active = all_slots(n_particles_);
     ledger.reset(n_particles_);
