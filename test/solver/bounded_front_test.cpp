@@ -57,7 +57,9 @@ TEST_P(BoundedFront, MovesByNoMoreThanTheReportedGap) {
   const std::vector<Objective> objectives = scenario_objectives(sc);
   const ParetoReport rb = make_pareto_report(bounded, compute_pareto_front(bounded, objectives));
   const ParetoReport rf = make_pareto_report(full, compute_pareto_front(full, objectives));
-  if (spec != "auto") ASSERT_TRUE(is_bounded(bounded)) << "this case needs a window that prunes";
+  if (spec != "auto") {
+    ASSERT_TRUE(is_bounded(bounded)) << "this case needs a window that prunes";
+  }
   const double worst = worst_case_pruned_mass(bounded);
   if (is_bounded(bounded)) {
     ASSERT_TRUE(rb.window.has_value());
