@@ -84,6 +84,7 @@ TEST_P(BoundedFront, MovesByNoMoreThanTheReportedGap) {
 
 // The automatic window at its default prunes nothing on the paper's scenarios (their off-beliefs
 // die whole at a wall, or not at all); K = 4 and auto at 0.9 prune on every one that collides.
+// The warehouse patrol, which sets the automatic window, is compared with its full triangle.
 INSTANTIATE_TEST_SUITE_P(ShippedScenarios, BoundedFront,
                          ::testing::Values(std::pair{"tiny", "auto"}, std::pair{"tiny", "2"},
                                            std::pair{"unicycle-open", "auto"}, std::pair{"unicycle-open", "4"},
@@ -91,7 +92,8 @@ INSTANTIATE_TEST_SUITE_P(ShippedScenarios, BoundedFront,
                                            std::pair{"unicycle-winding", "auto"}, std::pair{"unicycle-winding", "4"},
                                            std::pair{"unicycle-winding", "auto:0.9"}, std::pair{"rover", "auto"},
                                            std::pair{"rover", "4"}, std::pair{"hardware-ipc", "auto"},
-                                           std::pair{"hardware-ipc", "4"}, std::pair{"hardware-ipc2", "4"}),
+                                           std::pair{"hardware-ipc", "4"}, std::pair{"hardware-ipc2", "4"},
+                                           std::pair{"warehouse-patrol", "auto"}),
                          [](const auto& info) {
                            std::string s = std::string(info.param.first) + "_" + info.param.second;
                            for (char& c : s)
