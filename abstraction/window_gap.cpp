@@ -1,6 +1,7 @@
 #include "abstraction/window_gap.h"
 
 #include <algorithm>
+#include <charconv>
 #include <vector>
 
 namespace tradeoff {
@@ -11,6 +12,13 @@ double pruned_fraction(const TriangularMdp& mdp, const Choice& c) {
 }
 
 }  // namespace
+
+std::string window_label(const std::string& window, double epsilon) {
+  if (window != "auto") return "K = " + window;
+  char buf[32];
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, epsilon);  // shortest round trip
+  return "auto (epsilon " + (ec == std::errc() ? std::string(buf, end) : std::to_string(epsilon)) + ")";
+}
 
 bool is_bounded(const TriangularMdp& mdp) {
   return std::any_of(mdp.states().begin(), mdp.states().end(), [](const MdpState& s) { return !s.built; });

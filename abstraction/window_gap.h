@@ -5,10 +5,14 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <string>
 
 #include "abstraction/triangular_mdp.h"
 
 namespace tradeoff {
+
+// "auto (epsilon 0.001)" or "K = 4": how reports name the window of MdpProvenance::window.
+std::string window_label(const std::string& window, double epsilon);
 
 // True when some state was left unbuilt: only then do the files carry the window and its gap.
 bool is_bounded(const TriangularMdp& mdp);

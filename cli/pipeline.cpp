@@ -154,7 +154,7 @@ void print_abstraction_summary(std::ostream& out, const Scenario& sc, const Tria
   if (is_bounded(mdp)) {
     const MdpProvenance& p = mdp.provenance();
     out << fmt::format("window        {}: {} of {} decision states built, {} pruned choices, gap at most {:.3g}\n",
-                       p.window == "auto" ? fmt::format("auto (epsilon {})", p.window_epsilon) : "K = " + p.window,
+                       window_label(p.window, p.window_epsilon),
                        built_state_count(mdp) - 3, mdp.state_count() - 3, pruned_choice_count(mdp),
                        worst_case_pruned_mass(mdp));
   }

@@ -88,8 +88,7 @@ std::vector<std::string> provenance_lines(const TriangularMdp& mdp) {
     lines.push_back("waypoints:   n = " + std::to_string(mdp.waypoints()) +
                     " (decision points i = 0..n)");
     if (is_bounded(mdp))
-      lines.push_back("window:      " + (p.window == "auto" ? "auto (epsilon " + format_double(p.window_epsilon) + ")"
-                                                            : "K = " + one_line_text(p.window)) +
+      lines.push_back("window:      " + window_label(one_line_text(p.window), p.window_epsilon) +
                       ": " + std::to_string(built_state_count(mdp) - 3) + " of " +
                       std::to_string(mdp.state_count() - 3) +
                       " decision states built; the off-law's survivors beyond it go to coll");

@@ -203,7 +203,7 @@ std::string pareto_table(const ParetoReport& report, double min_p_targ) {
     for (const ParetoVertex& v : f.vertices) most = std::max(most, v.gap);
     out += fmt::format("bounded window {}: {} of {} states built; gap at most {} over these vertices, {} under any "
                        "schedule (P_targ and P_coll are bounds within it)\n",
-                       w->window == "auto" ? fmt::format("auto (epsilon {})", w->epsilon) : "K = " + w->window,
+                       window_label(w->window, w->epsilon),
                        w->built_states, w->decision_states, plain_decimal(most, 3), plain_decimal(w->worst_gap, 3));
   }
   if (!f.stats.complete) out += "warning: the vertex cap stopped the refinement; the front is incomplete\n";

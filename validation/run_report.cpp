@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <fmt/format.h>
 
+#include "abstraction/window_gap.h"
 #include "common/one_line_text.h"
 #include "validation/validation_files.h"
 
@@ -134,7 +135,7 @@ std::string run_report_markdown(const RunReportInput& in) {
                      "P_targ is a lower and P_coll an upper bound on the full MDP's, each within the schedule's gap; "
                      "E_energy and E_duration leave out what the pruned robots would spend after the window "
                      "(docs/semantics.md, Bounded window)\n",
-                     w->window == "auto" ? fmt::format("auto (epsilon {})", w->epsilon) : "K = " + w->window,
+                     window_label(w->window, w->epsilon),
                      w->built_states, w->decision_states, w->pruned_choices, plain_decimal(w->worst_gap, 3),
                      plain_decimal(most, 3));
     s += "- gap of the validated schedules:";
