@@ -67,6 +67,7 @@ add_subdirectory(solver)
 add_subdirectory(exporters)
 add_subdirectory(driver)
 add_subdirectory(validation)
+add_subdirectory(sweep)
 add_subdirectory(cli)
 
 enable_testing()

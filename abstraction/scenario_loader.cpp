@@ -435,6 +435,8 @@ Scenario load_scenario_text(const std::string& text, const std::string& source_n
   return sc;
 }
 
+std::string scenario_fingerprint(const std::string& bytes) { return fingerprint(bytes); }
+
 Scenario load_scenario(const std::string& path) {
   std::error_code ec;
   const auto status = std::filesystem::status(path, ec);

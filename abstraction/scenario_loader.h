@@ -22,4 +22,8 @@ Scenario load_scenario(const std::string& path);
 // is used in error messages.
 Scenario load_scenario_text(const std::string& yaml_text, const std::string& source_name);
 
+// The fingerprint Scenario::source_hash holds (16 hex digits of FNV-1a over the bytes), for
+// keys derived from scenarios (a sweep's design keys).
+std::string scenario_fingerprint(const std::string& bytes);
+
 }  // namespace tradeoff

@@ -39,9 +39,14 @@ void Progress::draw(bool final) {
   double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   std::uint64_t done = done_.load();
   double pct = total_ > 0 ? 100.0 * static_cast<double>(done) / static_cast<double>(total_) : 100.0;
-  std::fprintf(stderr, "\r%s: %llu/%llu %s (%.0f%%, %.1f s)%s", what_.c_str(),
+  // The time left assumes the rest goes at the rate so far; shown once something is done.
+  char left[48] = "";
+  if (!final && done > 0 && done < total_)
+    std::snprintf(left, sizeof left, ", ~%.0f s left",
+                  elapsed * static_cast<double>(total_ - done) / static_cast<double>(done));
+  std::fprintf(stderr, "\r%s: %llu/%llu %s (%.0f%%, %.1f s%s)%s\033[K", what_.c_str(),
                static_cast<unsigned long long>(done), static_cast<unsigned long long>(total_),
-               unit_.c_str(), pct, elapsed, final ? "\n" : "");
+               unit_.c_str(), pct, elapsed, left, final ? "\n" : "");
   std::fflush(stderr);
 }
 
