@@ -8,10 +8,15 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <atomic>
+#include <cstring>
+#include <optional>
+#include <thread>
 
 #include "abstraction/scenario_loader.h"
 #include "common/atomic_file.h"
 #include "common/input_error.h"
+#include "common/worker_threads.h"
 
 namespace tradeoff::sweep {
 namespace {
@@ -31,7 +36,8 @@ std::string read_file(const std::string& path, const std::string& cited_as, int 
 
 // The node a dotted path names, or an undefined node.
 YAML::Node lookup(const YAML::Node& root, const std::string& path) {
-  YAML::Node n = YAML::Clone(root);
+  YAML::Node n;
+  n.reset(root);  // a handle on the same tree (a clone would lose the marks splice_target needs)
   std::stringstream ss(path);
   std::string part;
   while (std::getline(ss, part, '.')) {
@@ -41,6 +47,55 @@ YAML::Node lookup(const YAML::Node& root, const std::string& path) {
     n.reset(next);
   }
   return n;
+}
+
+// A plain scalar of the base file that a setting replaces: its byte range in the file's text.
+struct SpliceTarget {
+  bool ok = false;
+  std::size_t pos = 0, length = 0;
+};
+
+// Values that read the same spliced into any YAML context (block or flow) as where they came from.
+bool splice_safe(const std::string& v) {
+  if (v.empty()) return false;
+  for (char c : v)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '+' || c == '_')) return false;
+  return true;
+}
+
+SpliceTarget splice_target(const YAML::Node& base, const std::string& text, const FieldSetting& s) {
+  SpliceTarget t;
+  const YAML::Node n = lookup(base, s.path);
+  if (!n.IsDefined() || !n.IsScalar() || !splice_safe(s.value_yaml) || !splice_safe(n.Scalar())) return t;
+  const int pos = n.Mark().pos;
+  if (pos < 0) return t;
+  const std::string& old = n.Scalar();
+  // Only where the file spells the value exactly as its plain text (not quoted, not folded).
+  if (text.compare(static_cast<std::size_t>(pos), old.size(), old) != 0) return t;
+  const std::size_t after = static_cast<std::size_t>(pos) + old.size();
+  if (after < text.size() && !std::strchr(" \t\r\n,]}#", text[after])) return t;
+  t.ok = true;
+  t.pos = static_cast<std::size_t>(pos);
+  t.length = old.size();
+  return t;
+}
+
+// The base text with every setting's value in place, or false if one of them cannot be spliced.
+bool splice(const std::string& text, const std::vector<const FieldSetting*>& settings,
+            const std::map<const FieldSetting*, SpliceTarget>& targets, std::string& out) {
+  std::vector<std::pair<SpliceTarget, const FieldSetting*>> edits;
+  for (const FieldSetting* s : settings) {
+    const SpliceTarget& t = targets.at(s);
+    if (!t.ok) return false;
+    edits.emplace_back(t, s);
+  }
+  std::sort(edits.begin(), edits.end(), [](const auto& a, const auto& b) { return a.first.pos > b.first.pos; });
+  for (std::size_t k = 1; k < edits.size(); ++k)
+    if (edits[k].first.pos == edits[k - 1].first.pos) return false;  // one field set twice: the tree decides
+  out = text;
+  for (const auto& [t, s] : edits) out.replace(t.pos, t.length, s->value_yaml);
+  if (!out.empty() && out.back() != '\n') out += '\n';
+  return true;
 }
 
 struct Problem {
@@ -210,40 +265,71 @@ SweepPlan plan_sweep(const SweepSpec& spec) {
     problem_designs.push_back({id});
   };
 
+  // Where each setting's value sits in the base file's text, if it replaces a plain scalar there:
+  // such designs are the base text with values spliced in (its comments and layout kept, and no
+  // YAML emitter), the rest are the base tree with the values set, emitted.
+  std::map<const FieldSetting*, SpliceTarget> targets;
+  for (const Draft& d : drafts)
+    for (const FieldSetting* st : d.settings)
+      if (!targets.count(st)) targets.emplace(st, splice_target(base, base_text, *st));
+
+  struct Outcome {
+    std::optional<Design> design;
+    const FieldSetting* culprit = nullptr;
+    std::optional<InputError> error;
+  };
+  std::vector<Outcome> outcomes(drafts.size());
+  // The designs are independent: checked on every core, each thread with its own copy of the base
+  // tree (yaml-cpp nodes are not safe to share between threads), merged in plan order.
+  const unsigned threads = std::max(1u, std::min<unsigned>(std::thread::hardware_concurrency(), 8));
+  std::atomic<std::size_t> next{0};
+  auto worker = [&](unsigned) {
+    const YAML::Node own_base = YAML::Load(base_text);
+    for (std::size_t i = next++; i < drafts.size(); i = next++) {
+      const Draft& d = drafts[i];
+      Outcome& out = outcomes[i];
+      std::vector<std::pair<std::string, std::string>> named;
+      for (const FieldSetting* st : d.settings) named.emplace_back(st->path, st->value_yaml);
+      std::string body;
+      if (!splice(base_text, d.settings, targets, body)) {
+        YAML::Node root = YAML::Clone(own_base);
+        bool applied = true;
+        for (const FieldSetting* st : d.settings) {
+          std::string why;
+          if (!apply(root, *st, why)) {
+            out.culprit = st;
+            out.error.emplace(spec.path, st->line, st->path, why);
+            applied = false;
+            break;
+          }
+        }
+        if (!applied) continue;
+        YAML::Emitter e;
+        e << root;
+        body = std::string(e.c_str()) + "\n";
+      }
+      Design design;
+      design.id = d.id;
+      design.index = i;
+      design.parameters = d.parameters;
+      design.scenario_yaml = fmt::format("# Design {} of the sweep {} (written by `tradeoff sweep`): {}\n# with {}.\n",
+                                         d.id, spec.name, spec.base_path, describe_settings(named)) +
+                             body;
+      try {
+        const Scenario sc = load_scenario_text(design.scenario_yaml, spec.path + " (design " + d.id + ")");
+        design.key = scenario_fingerprint(sc.source_hash + "\n" + options);
+        out.design = std::move(design);
+      } catch (const InputError& err) {
+        out.culprit = culprit(d.settings, err.field());
+        out.error.emplace(spec.path, out.culprit ? out.culprit->line : spec.base_line, err.field(), err.problem());
+      }
+    }
+  };
+  run_worker_threads(threads, worker, [&] { next = drafts.size(); });
   plan.designs.reserve(drafts.size());
   for (std::size_t i = 0; i < drafts.size(); ++i) {
-    Draft& d = drafts[i];
-    YAML::Node root = YAML::Clone(base);
-    std::vector<std::pair<std::string, std::string>> named;
-    bool applied = true;
-    for (const FieldSetting* s : d.settings) {
-      std::string why;
-      if (!apply(root, *s, why)) {
-        add_problem(s, InputError(spec.path, s->line, s->path, why), d.id);
-        applied = false;
-        break;
-      }
-      named.emplace_back(s->path, s->value_yaml);
-    }
-    if (!applied) continue;
-    YAML::Emitter e;
-    e << root;
-    Design design;
-    design.id = d.id;
-    design.index = i;
-    design.parameters = d.parameters;
-    design.scenario_yaml = fmt::format("# Design {} of the sweep {} (written by `tradeoff sweep`): {}\n# with {}.\n",
-                                       d.id, spec.name, spec.base_path, describe_settings(named)) +
-                           e.c_str() + "\n";
-    try {
-      const Scenario sc = load_scenario_text(design.scenario_yaml, spec.path + " (design " + d.id + ")");
-      design.key = scenario_fingerprint(sc.source_hash + "\n" + options);
-    } catch (const InputError& err) {
-      const FieldSetting* s = culprit(d.settings, err.field());
-      add_problem(s, InputError(spec.path, s ? s->line : spec.base_line, err.field(), err.problem()), d.id);
-      continue;
-    }
-    plan.designs.push_back(std::move(design));
+    if (outcomes[i].error) add_problem(outcomes[i].culprit, *outcomes[i].error, drafts[i].id);
+    if (outcomes[i].design) plan.designs.push_back(std::move(*outcomes[i].design));
   }
   if (!problems.empty()) {
     auto designs_text = [](const std::vector<std::string>& ids) {
@@ -314,7 +400,8 @@ SweepPlan read_plan(const std::string& out_dir) {
     plan.sweep_path = j.at("sweep").get<std::string>();
     plan.base_path = j.at("base").get<std::string>();
     plan.requirements_text = j.at("requirements").get<std::string>();
-    plan.requirements = parse_constraints(plan.requirements_text, path, "requirements");
+    if (!plan.requirements_text.empty())
+      plan.requirements = parse_constraints(plan.requirements_text, path, "requirements");
     plan.runs = j.at("runs").get<std::uint64_t>();
     plan.tradeoff_p_targ = j.at("tradeoff_p_targ").get<double>();
     plan.threads_per_design = j.at("threads_per_design").get<unsigned>();

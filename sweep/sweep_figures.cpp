@@ -87,6 +87,10 @@ void energy_by_axis(const SweepSummary& s, std::size_t axis, const std::string& 
     const std::string name = series_name(plan, *row.design, axis);
     y[series_of.at(name)][x_of.at(row.design->parameters[axis])] = row.result->answers.cheapest.energy_j;
   }
+  bool any = false;
+  for (std::size_t k = 0; k < shown; ++k)
+    for (double v : y[k]) any = any || std::isfinite(v);
+  if (!any) return;  // no design meets the requirements: nothing to draw (gnuplot would fail)
   const std::string stem = "energy_by_" + file_stem(plan.parameter_names[axis]);
   std::string data = fmt::format("# min E_energy (J) meeting the requirements against {}; one block per series\n",
                                  plan.parameter_names[axis]);

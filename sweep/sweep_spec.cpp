@@ -203,6 +203,7 @@ class SpecLoader {
     } else {
       fail(n, "requirements", "expected a list such as [P_targ >= 0.95, P_coll <= 0.02]");
     }
+    if (text.find_first_not_of(" \t") == std::string::npos) return;  // `requirements: []`: none
     try {
       spec.requirements = parse_constraints(text, source_, "requirements");
     } catch (const InputError& e) {

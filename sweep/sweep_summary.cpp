@@ -116,7 +116,7 @@ void write_sweep_csv(const SweepSummary& s, std::ostream& out) {
     for (const std::string& v : row.design->parameters) out << ',' << csv_field(v);
     out << ',' << csv_field(design_status_name(row.status));
     if (!row.result) {
-      out << std::string(18, ',') << '\n';
+      out << std::string(17, ',') << '\n';
       continue;
     }
     const DesignResult& r = *row.result;
