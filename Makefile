@@ -15,7 +15,7 @@ PAPER_PRESENT := $(foreach s,$(PAPER_SCENARIOS),$(if $(wildcard scenarios/$(s).y
 PAPER_REPORTS := $(foreach s,$(PAPER_PRESENT),$(OUT)/$(s)/report.md)
 COMPARE := $(if $(and $(filter hardware-ipc,$(PAPER_PRESENT)),$(filter hardware-ipc2,$(PAPER_PRESENT))),$(OUT)/compare/compare.md)
 
-.PHONY: demo test paper build FORCE
+.PHONY: demo test paper build sweep FORCE
 
 # Installs missing Debian packages (scripts/setup.sh) and configures the build once.
 $(BUILD)/build.ninja:
@@ -54,6 +54,13 @@ $(OUT)/%/fidelity/summary.txt: $(OUT)/%/report.md
 
 $(OUT)/compare/compare.md: $(OUT)/hardware-ipc/report.md $(OUT)/hardware-ipc2/report.md
 	$(TRADEOFF) compare $(OUT)/hardware-ipc $(OUT)/hardware-ipc2 -o $(OUT)/compare
+
+# A design sweep (docs/sweep-format.md) into $(OUT)/sweep-<name>/; rerunning resumes it (finished
+# designs are kept), SWEEP_OPTIONS="--force" runs everything again, "--engine slurm" uses Slurm.
+SWEEP ?= sweeps/hardware-design.yaml
+SWEEP_OPTIONS ?=
+sweep: $(TRADEOFF)
+	$(TRADEOFF) sweep $(SWEEP) -o $(OUT)/sweep-$(basename $(notdir $(SWEEP))) $(SWEEP_OPTIONS)
 
 FORCE:
 

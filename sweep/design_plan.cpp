@@ -256,7 +256,7 @@ SweepPlan plan_sweep(const SweepSpec& spec) {
   std::vector<std::vector<std::string>> problem_designs;  // per problem, the designs it affects
   auto add_problem = [&](const FieldSetting* s, InputError e, const std::string& id) {
     for (std::size_t k = 0; k < problems.size(); ++k)
-      if (problems[k].setting == s && problems[k].error.problem() == e.problem() &&
+      if (problems[k].error.line() == e.line() && problems[k].error.problem() == e.problem() &&
           problems[k].error.field() == e.field()) {
         problem_designs[k].push_back(id);
         return;

@@ -482,3 +482,19 @@
   args: [pareto, '{case}/mdp.json', -o, '{out}', -q]
   exit: 2
   stderr: [mdp.json, 'states[1].choices[1].transitions[0]', which is not built (beyond the window)]
+- name: sweep-not-a-field
+  args: [sweep, '{case}/sweep.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [sweep.yaml, ':4:', field 'localization_module.on_powr_w', 'designs d1, d2, d3, d4:', unknown key]
+- name: sweep-rejected-value
+  args: [sweep, '{case}/sweep.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [sweep.yaml, ':4:', field 'power.base_w', 'designs d2, d4']
+- name: sweep-unknown-key
+  args: [sweep, '{case}/sweep.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [sweep.yaml, ':4:', field 'requirments', unknown key]
+- name: sweep-missing-base
+  args: [sweep, '{case}/sweep.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [sweep.yaml, ':1:', field 'base', no-such-scenario.yaml, is not a file]

@@ -1,0 +1,3 @@
+base: no-such-scenario.yaml
+axes:
+  power.base_w: [40]
