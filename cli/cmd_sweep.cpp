@@ -73,7 +73,8 @@ std::string error_in_log(const std::string& path) {
 }
 
 int run_one_design(const std::string& out_dir, const std::string& id, bool by_index, unsigned threads, bool force,
-                   bool quiet, std::size_t memory_cap) {
+                   bool quiet, double max_memory_mb) {
+  const std::size_t memory_cap = memory_cap_bytes(max_memory_mb);
   const SweepPlan plan = read_plan(out_dir);
   const Design* d = nullptr;
   if (by_index) {
@@ -98,6 +99,10 @@ int run_one_design(const std::string& out_dir, const std::string& id, bool by_in
   fs::remove(dir / kDesignResultFile, ec);  // from here until the new one exists, not finished
   std::vector<std::string> args = {planned_scenario_path(out_dir, *d), "-o", dir.string(), "--force",
                                    "-j", std::to_string(threads)};
+  if (max_memory_mb > 0) {
+    args.push_back("--max-memory");
+    args.push_back(fmt::format("{}", max_memory_mb));
+  }
   if (quiet) args.push_back("-q");
   for (const std::string& a : plan.run_arguments()) args.push_back(a);
   const auto& commands = command_registry();
@@ -113,7 +118,8 @@ int run_one_design(const std::string& out_dir, const std::string& id, bool by_in
 
 // The rows of the summary from what OUT holds now. `outcomes` are this invocation's local runs.
 std::vector<SweepRow> collect_rows(const SweepPlan& plan, const std::string& out,
-                                   const std::map<std::string, TaskOutcome>& outcomes, std::size_t memory_cap) {
+                                   const std::map<std::string, TaskOutcome>& outcomes, std::size_t memory_cap,
+                                   bool slurm_job_running) {
   SlurmSubmission sub;
   const bool have_sub = read_submission(out, sub);
   std::map<std::size_t, bool> in_sub;
@@ -139,6 +145,8 @@ std::vector<SweepRow> collect_rows(const SweepPlan& plan, const std::string& out
       row.log = o->second.log;
       const std::string said = error_in_log((fs::path(out) / row.log).string());
       row.failure = o->second.failure + (said.empty() ? "" : ": " + said);
+    } else if (have_sub && in_sub.count(d.index) && slurm_job_running) {
+      row.failure = fmt::format("queued or running in Slurm job {}", sub.job_id);  // not run yet
     } else if (have_sub && in_sub.count(d.index) &&
                fs::exists(fs::path(out) / slurm_task_log(sub.job_id, d.index))) {
       row.status = DesignStatus::failed;
@@ -160,8 +168,8 @@ std::vector<SweepRow> collect_rows(const SweepPlan& plan, const std::string& out
 // Rebuilds the summary files and figures from the design directories, staged into OUT together.
 int write_summaries(const SweepPlan& plan, StagedDirectory& staged, const std::string& out,
                     const std::map<std::string, TaskOutcome>& outcomes, bool figures, std::size_t memory_cap,
-                    double sweep_wall_s) {
-  const SweepSummary s = summarize_sweep(plan, collect_rows(plan, out, outcomes, memory_cap));
+                    double sweep_wall_s, bool slurm_job_running = false) {
+  const SweepSummary s = summarize_sweep(plan, collect_rows(plan, out, outcomes, memory_cap, slurm_job_running));
   const fs::path st(staged.path());
   {
     AtomicFile csv((st / "sweep.csv").string());
@@ -210,7 +218,8 @@ int write_summaries(const SweepPlan& plan, StagedDirectory& staged, const std::s
       std::cout << fmt::format("failed: {}: {} (log: {})\n", row.design->id, one_line_text(row.failure),
                                (fs::path(out) / row.log).string());
   std::cout << "wrote " << (fs::path(out) / "sweep.md").string() << "\n";
-  return s.failed() > 0 ? kCheckFailed : kOk;
+  // A sweep is a success only when every planned design has its result.
+  return s.done() < s.rows.size() ? kCheckFailed : kOk;
 }
 
 // A directory that holds something other than a sweep is not taken over.
@@ -282,29 +291,33 @@ int run_sweep(const std::vector<std::string>& args) {
     if (!design.empty() && !design_index.empty())
       throw InputError("command line", 0, "--design", "give --design or --design-index, not both");
     return run_one_design(input, design.empty() ? design_index : design, design.empty(), resolve_threads(cores ? cores : 1),
-                          force, quiet, memory_cap);
+                          force, quiet, max_memory_mb);
   }
   if (collect) {
     if (!out_dir.empty()) throw InputError("command line", 0, "--collect", "takes OUT as its argument, not -o");
     const SweepPlan plan = read_plan(input);
     StagedDirectory staged(input);
     SlurmSubmission sub;
+    bool running = false;
     if (read_submission(input, sub)) {
       try {
-        if (slurm_job_active(sub.job_id, slurm, input))
+        running = slurm_job_active(sub.job_id, slurm, input);
+        if (running)
           std::cerr << "note: Slurm job " << sub.job_id << " still has tasks queued or running; collect again when it ends\n";
       } catch (const ExternalError&) {
         // No Slurm here (collecting on another machine): the design directories are what counts.
       }
     }
-    return write_summaries(plan, staged, input, {}, !no_figures, memory_cap, 0.0);
+    return write_summaries(plan, staged, input, {}, !no_figures, memory_cap, 0.0, running);
   }
   if (out_dir.empty() && !dry_run) throw InputError("command line", 0, "--output", "required: where to write the sweep (-o OUT)");
 
   const auto start = std::chrono::steady_clock::now();
-  const SweepSpec spec = load_sweep_spec(input);
+  if (threads_per_design > kMaxThreads)
+    throw InputError("command line", 0, "--threads-per-design", fmt::format("expected at most {}", kMaxThreads));
+  SweepSpec spec = load_sweep_spec(input);
+  if (no_figures) spec.figures = false;  // before planning: whether a design has figures is part of its key
   SweepPlan plan = plan_sweep(spec);
-  if (no_figures) plan.figures = false;
   if (threads_per_design > 0) plan.threads_per_design = threads_per_design;
   const double t_plan = seconds_since(start);
   if (dry_run) {
@@ -320,6 +333,21 @@ int run_sweep(const std::vector<std::string>& args) {
   }
   check_sweep_output(out_dir, force);
   StagedDirectory staged(out_dir);
+  {
+    // The designs of a Slurm job still in the queue would be written twice.
+    SlurmSubmission previous;
+    if (read_submission(out_dir, previous)) {
+      bool running = false;
+      try {
+        running = slurm_job_active(previous.job_id, slurm, out_dir);
+      } catch (const ExternalError&) {
+        // No Slurm on this machine: that job is not ours to wait for.
+      }
+      if (running)
+        throw OutputBusyError("Slurm job " + previous.job_id + " of this sweep still has tasks queued or running in " +
+                              out_dir + "; wait for it (then `tradeoff sweep " + out_dir + " --collect`) or scancel it");
+    }
+  }
   write_plan(plan, out_dir);
   write_file_atomically((fs::path(out_dir) / "sweep.yaml").string(), read_bytes(input));
 
@@ -340,6 +368,7 @@ int run_sweep(const std::vector<std::string>& args) {
     lo.cores = total_cores;
     lo.threads_per_design = plan.threads_per_design;
     lo.force = force;
+    lo.max_memory_mb = max_memory_mb;
     lo.designs_total = plan.designs.size();
     lo.designs_done = already;
     std::cout << fmt::format("local: {} designs at a time, {} thread{} each\n",
@@ -351,6 +380,8 @@ int run_sweep(const std::vector<std::string>& args) {
     std::vector<std::size_t> indices;
     for (const Design* d : to_run) indices.push_back(d->index);
     slurm.cpus_per_task = plan.threads_per_design;
+    slurm.force = force;
+    slurm.max_memory_mb = max_memory_mb;
     const SlurmSubmission sub = submit_design_array(plan.name, indices, this_executable(), out_dir, slurm);
     write_submission(sub, out_dir);
     std::cout << fmt::format("slurm: submitted job array {} ({} tasks, {} cpu{} each): {}\n", sub.job_id, indices.size(),

@@ -16,6 +16,7 @@
 #include "abstraction/scenario_loader.h"
 #include "common/atomic_file.h"
 #include "common/input_error.h"
+#include "common/one_line_text.h"
 #include "common/worker_threads.h"
 
 namespace tradeoff::sweep {
@@ -125,7 +126,12 @@ bool apply(YAML::Node& root, const FieldSetting& s, std::string& why) {
     }
     n.reset(next);
   }
-  n[parts.back()] = YAML::Load(s.value_yaml);
+  try {
+    n[parts.back()] = YAML::Load(s.value_yaml);
+  } catch (const YAML::Exception& e) {
+    why = "the value " + s.value_yaml + " is not YAML: " + e.msg;
+    return false;
+  }
   return true;
 }
 
@@ -220,10 +226,15 @@ SweepPlan plan_sweep(const SweepSpec& spec) {
     for (const ExplicitDesign& e : spec.designs)
       for (const FieldSetting& s : e.settings)
         if (column.emplace(s.path, plan.parameter_names.size()).second) plan.parameter_names.push_back(s.path);
+    // A field a design leaves alone shows the value it runs with: `set:`'s, else the base's.
     std::vector<std::string> base_values;
     for (const std::string& p : plan.parameter_names) {
+      std::string value;
       const YAML::Node v = lookup(base, p);
-      base_values.push_back(!v.IsDefined() ? "" : v.IsScalar() ? v.Scalar() : YAML::Dump(v));
+      if (v.IsDefined()) value = v.IsScalar() ? v.Scalar() : YAML::Dump(v);
+      for (const FieldSetting& f : spec.fixed)
+        if (f.path == p) value = f.value_yaml;
+      base_values.push_back(value);
     }
     std::map<std::string, std::size_t> ids;
     for (std::size_t i = 0; i < n; ++i) {
@@ -313,11 +324,14 @@ SweepPlan plan_sweep(const SweepSpec& spec) {
       design.index = i;
       design.parameters = d.parameters;
       design.scenario_yaml = fmt::format("# Design {} of the sweep {} (written by `tradeoff sweep`): {}\n# with {}.\n",
-                                         d.id, spec.name, spec.base_path, describe_settings(named)) +
+                                         d.id, one_line_text(spec.name), one_line_text(spec.base_path),
+                                         one_line_text(describe_settings(named))) +
                              body;
       try {
-        const Scenario sc = load_scenario_text(design.scenario_yaml, spec.path + " (design " + d.id + ")");
-        design.key = scenario_fingerprint(sc.source_hash + "\n" + options);
+        load_scenario_text(design.scenario_yaml, spec.path + " (design " + d.id + ")");
+        // The header names the sweep and the base's path; renaming the sweep or giving its path
+        // another way changes neither the scenario nor the results, so the key leaves it out.
+        design.key = scenario_fingerprint(body + "\n" + options);
         out.design = std::move(design);
       } catch (const InputError& err) {
         out.culprit = culprit(d.settings, err.field());

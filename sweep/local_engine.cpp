@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <filesystem>
+#include <fmt/format.h>
 #include <mutex>
 #include <numeric>
 
@@ -40,6 +41,10 @@ std::vector<TaskOutcome> run_designs_locally(const std::vector<DesignTask>& task
       ProcessSpec spec;
       spec.argv = {opt.tradeoff_exe, "sweep", opt.out_dir, "--design", t.id, "-j", std::to_string(threads), "-q"};
       if (opt.force) spec.argv.push_back("--force");
+      if (opt.max_memory_mb > 0) {
+        spec.argv.push_back("--max-memory");
+        spec.argv.push_back(fmt::format("{}", opt.max_memory_mb));
+      }
       spec.log_path = (fs::path(opt.out_dir) / o.log).string();
       const ProcessResult r = run_process(spec);
       o.wall_s = r.elapsed_s;

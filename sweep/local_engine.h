@@ -27,6 +27,7 @@ struct LocalEngineOptions {
   unsigned cores = 1;         // cores to use in all
   unsigned threads_per_design = 1;
   bool force = false;         // rerun finished designs
+  double max_memory_mb = 0;   // passed on (--max-memory); 0: the designs' default
   std::size_t designs_total = 0;   // for the progress line: planned designs
   std::size_t designs_done = 0;    // already finished before this run
 };

@@ -83,8 +83,9 @@ SlurmSubmission submit_design_array(const std::string& sweep_name, const std::ve
   if (!opt.time_limit.empty()) script += "#SBATCH --time=" + sbatch_value("--time", opt.time_limit) + "\n";
   if (!opt.memory.empty()) script += "#SBATCH --mem=" + sbatch_value("--mem", opt.memory) + "\n";
   for (const std::string& e : opt.extra) script += "#SBATCH " + sbatch_value("--slurm-arg", e) + "\n";
-  script += fmt::format("exec {} sweep {} --design-index \"$SLURM_ARRAY_TASK_ID\" -j {} -q\n", shell_quote(tradeoff_exe),
-                        shell_quote(out.string()), opt.cpus_per_task);
+  script += fmt::format("exec {} sweep {} --design-index \"$SLURM_ARRAY_TASK_ID\" -j {} -q{}{}\n", shell_quote(tradeoff_exe),
+                        shell_quote(out.string()), opt.cpus_per_task, opt.force ? " --force" : "",
+                        opt.max_memory_mb > 0 ? fmt::format(" --max-memory {}", opt.max_memory_mb) : "");
   write_file_atomically(sub.script, script);
 
   ProcessSpec spec;

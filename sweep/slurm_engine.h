@@ -17,6 +17,8 @@ struct SlurmOptions {
   std::string memory;             // --mem per task, e.g. 4G; empty: the partition's
   std::vector<std::string> extra; // further sbatch options, as given (--slurm-arg)
   unsigned cpus_per_task = 1;     // the design's threads
+  bool force = false;             // the tasks rerun finished designs (--force)
+  double max_memory_mb = 0;       // passed on to the tasks (--max-memory); 0: their default
   double poll_s = 2.0;
   double command_timeout_s = 120.0;  // for one sbatch / squeue call
 };

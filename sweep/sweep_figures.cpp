@@ -91,7 +91,10 @@ void energy_by_axis(const SweepSummary& s, std::size_t axis, const std::string& 
   for (std::size_t k = 0; k < shown; ++k)
     for (double v : y[k]) any = any || std::isfinite(v);
   if (!any) return;  // no design meets the requirements: nothing to draw (gnuplot would fail)
-  const std::string stem = "energy_by_" + file_stem(plan.parameter_names[axis]);
+  std::string stem = "energy_by_" + file_stem(plan.parameter_names[axis]);
+  // Two parameters that differ only in punctuation would share a file name.
+  for (std::size_t other = 0; other < axis; ++other)
+    if (file_stem(plan.parameter_names[other]) == file_stem(plan.parameter_names[axis])) stem += "_" + std::to_string(axis + 1);
   std::string data = fmt::format("# min E_energy (J) meeting the requirements against {}; one block per series\n",
                                  plan.parameter_names[axis]);
   for (std::size_t k = 0; k < shown; ++k) {

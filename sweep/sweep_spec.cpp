@@ -18,10 +18,12 @@ namespace fs = std::filesystem;
 
 int line_of(const YAML::Node& n) { return n.IsDefined() && n.Mark().line >= 0 ? n.Mark().line + 1 : 0; }
 
-// A value as one line of YAML flow text, as it goes into the resolved scenario.
+// A value as one line of YAML flow text, as it goes into the resolved scenario: quoted where the
+// sweep file quoted it or where it would otherwise read differently ("robot #1", "[x").
 std::string flow_text(const YAML::Node& n) {
-  if (n.IsScalar()) return n.Scalar();
+  if (n.IsScalar() && n.Tag() != "!") return n.Scalar();  // plain: as written
   YAML::Emitter e;
+  if (n.IsScalar()) e.SetStringFormat(YAML::DoubleQuoted);
   e.SetSeqFormat(YAML::Flow);
   e.SetMapFormat(YAML::Flow);
   e << n;
@@ -54,6 +56,9 @@ class SpecLoader {
     SweepSpec spec;
     spec.path = source_;
     spec.name = root["name"] ? scalar(root["name"], "name") : fs::path(source_).stem().string();
+    bool name_ok = !spec.name.empty() && spec.name.size() <= 100;
+    for (char c : spec.name) name_ok = name_ok && static_cast<unsigned char>(c) >= 0x20 && c != 0x7f;
+    if (!name_ok) fail(root["name"], "name", "expected a name on one line, at most 100 characters");
     const YAML::Node base = root["base"];
     if (!base || base.IsNull()) fail(root, "base", "missing (required): the base scenario's path, relative to this file");
     const std::string base_text = scalar(base, "base");
@@ -120,6 +125,9 @@ class SpecLoader {
       const YAML::Node v = kv.second;
       const std::string field = "axes." + axis.name;
       const bool is_range = v.IsMap() && v["from"] && v["to"] && v["step"];
+      if (v.IsMap() && !is_range && (v["from"] || v["to"] || v["step"]) &&
+          (!v["from"] || v["from"].IsScalar()) && (!v["to"] || v["to"].IsScalar()) && (!v["step"] || v["step"].IsScalar()))
+        fail(v, field, "a range needs all of from, to and step");
       if (v.IsSequence() || is_range) {
         check_path(kv.first, axis.name);
         if (is_range) {
@@ -140,7 +148,7 @@ class SpecLoader {
           for (const YAML::Node& item : v) {
             if (item.IsNull()) fail(item, field, "expected a value");
             const std::string text = flow_text(item);
-            axis.values.push_back({text, {{axis.name, text, line_of(item)}}, line_of(item)});
+            axis.values.push_back({item.IsScalar() ? item.Scalar() : text, {{axis.name, text, line_of(item)}}, line_of(item)});
           }
         }
       } else if (v.IsMap()) {

@@ -65,6 +65,27 @@ done
 check "rerun: nothing to run" grep -q "0 to run, 4 already finished" "$work/again.out"
 check "rerun: no submission" bash -c "! grep -q 'submitted job array' '$work/again.out'"
 
+# --force reruns every design through Slurm, with the same results.
+"$tradeoff" sweep "$work/s.yaml" -o "$work/slurm" --engine slurm --poll 0.5 -q --force > "$work/force.out" 2>&1
+check "--force: every design submitted again" grep -q "4 to run, 0 already finished" "$work/force.out"
+check "--force: a new job array" grep -q "submitted job array [0-9]* (4 tasks" "$work/force.out"
+check "--force: the same summary" cmp "$work/local/sweep.csv" "$work/slurm/sweep.csv"
+
+# A job held in the queue: --collect lists its designs as not run yet (not failed), and a second
+# sweep into the same directory is refused (exit 6) instead of writing the designs twice.
+"$tradeoff" sweep "$work/s.yaml" -o "$work/held" --engine slurm --no-wait -q --slurm-arg=--begin=now+600 > "$work/held.out" 2>&1
+held_job=$(sed -n 's/.*submitted job array \([0-9]*\).*/\1/p' "$work/held.out")
+"$tradeoff" sweep "$work/held" --collect > "$work/held-collect.out" 2>&1
+rc=$?
+check "--collect of a queued job: exit 1, nothing done (got $rc)" test "$rc" = 1
+check "--collect of a queued job: designs not run, none failed" grep -q "0 of 4 designs done, 0 failed, 4 not run" "$work/held-collect.out"
+check "--collect of a queued job: sweep.md says queued" grep -q "queued or running in Slurm job $held_job" "$work/held/sweep.md"
+"$tradeoff" sweep "$work/s.yaml" -o "$work/held" --engine slurm -q > "$work/held-again.out" 2>&1
+rc=$?
+check "a second sweep while the job is queued: exit 6 (got $rc)" test "$rc" = 6
+check "... naming the job" grep -q "Slurm job $held_job of this sweep still has tasks queued" "$work/held-again.out"
+scancel "$held_job"
+
 # --no-wait returns at once; --collect after the job has left the queue gives the same summaries.
 "$tradeoff" sweep "$work/s.yaml" -o "$work/nowait" --engine slurm --no-wait -q > "$work/nowait.out" 2>&1
 check "--no-wait says how to collect" grep -q "tradeoff sweep $work/nowait --collect" "$work/nowait.out"

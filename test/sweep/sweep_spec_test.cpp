@@ -112,6 +112,21 @@ TEST(SweepSpec, KeyFollowsWhatChangesResultsAndNotTheThreads) {
   EXPECT_NE(k, plan_sweep(spec_of("axes: {power.base_w: [41]}\nrun: {runs: 100}\n")).designs[0].key);
   // The requirements are answered from a finished design's MDP: they do not change its key.
   EXPECT_EQ(k, key("run: {runs: 100}\nrequirements: [P_targ >= 0.5]\n"));
+  // Nor does the sweep's name, written only into the resolved scenario's header comment.
+  EXPECT_EQ(k, key("run: {runs: 100}\nname: renamed\n"));
+}
+
+TEST(SweepSpec, QuotedValuesKeepTheirMeaning) {
+  const SweepPlan plan = plan_sweep(spec_of("designs:\n  - {name: \"robot #1\"}\n  - {name: '[x'}\n"));
+  EXPECT_EQ(scenario_of(plan.designs[0]).name, "robot #1");
+  EXPECT_EQ(scenario_of(plan.designs[1]).name, "[x");
+}
+
+TEST(SweepSpec, ExplicitDesignsShowTheValueTheyRunWithIncludingSet) {
+  const SweepPlan plan = plan_sweep(spec_of("set: {power.base_w: 30}\ndesigns:\n  - {power.base_w: 35}\n  - {localization_module.on_power_w: 2}\n"));
+  EXPECT_EQ(plan.designs[1].parameters[0], "30");
+  EXPECT_DOUBLE_EQ(scenario_of(plan.designs[1]).base_power_w, 30.0);
+  EXPECT_DOUBLE_EQ(scenario_of(plan.designs[0]).base_power_w, 35.0);
 }
 
 TEST(SweepSpec, RequirementsAsListOrText) {
@@ -176,6 +191,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadSweep{"path_through_a_value", "base: BASE\naxes:\n  power.base_w.extra: [1]\n", 3, "power.base_w.extra", "not a mapping"},
         BadSweep{"bad_path", "base: BASE\naxes:\n  'power..base_w': [1]\n", 3, "power..base_w", "dotted path"},
         BadSweep{"empty_axis", "base: BASE\naxes:\n  power.base_w: []\n", 3, "axes.power.base_w", "at least one"},
+        BadSweep{"incomplete_range", "base: BASE\naxes:\n  power.base_w: {from: 1, to: 2}\n", 3, "axes.power.base_w", "needs all of from, to and step"},
+        BadSweep{"multiline_name", "base: BASE\nname: \"a\\nb\"\naxes: {power.base_w: [1]}\n", 2, "name", "one line"},
         BadSweep{"zero_step", "base: BASE\naxes:\n  power.base_w: {from: 1, to: 2, step: 0}\n", 3, "axes.power.base_w.step", "step > 0"},
         BadSweep{"backwards_range", "base: BASE\naxes:\n  power.base_w: {from: 3, to: 2, step: 1}\n", 3, "axes.power.base_w.to", "to >= from"},
         BadSweep{"duplicate_value", "base: BASE\naxes:\n  power.base_w: [40, 40]\n", 3, "axes.power.base_w", "given twice"},
