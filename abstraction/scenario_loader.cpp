@@ -412,6 +412,17 @@ Scenario Loader::load(const YAML::Node& root) const {
 
 }  // namespace
 
+Scenario load_scenario_tree(const YAML::Node& root, const std::string& source_name) {
+  Loader loader(source_name);
+  try {
+    Scenario sc = loader.load(root);
+    sc.source_path = source_name;
+    return sc;
+  } catch (const YAML::Exception& e) {
+    throw InputError(source_name, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "unexpected YAML structure: " + e.msg);
+  }
+}
+
 Scenario load_scenario_text(const std::string& text, const std::string& source_name) {
   // The same limit as for a file: text from elsewhere (a test, a fuzzer) takes no other path.
   if (text.size() > kMaxScenarioBytes)

@@ -6,6 +6,10 @@
 
 #include "abstraction/scenario.h"
 
+namespace YAML {
+class Node;
+}
+
 namespace tradeoff {
 
 // Limits that keep the work bounded (docs/scenario-format.md states them): the file's size, and
@@ -21,6 +25,10 @@ Scenario load_scenario(const std::string& path);
 // For tests and fuzzing: parse YAML text (at most kMaxScenarioBytes, like a file); `source_name`
 // is used in error messages.
 Scenario load_scenario_text(const std::string& yaml_text, const std::string& source_name);
+
+// The checks of load_scenario_text on a YAML tree already parsed (a sweep checks thousands of
+// designs built as trees); source_hash stays empty, as there is no text to fingerprint.
+Scenario load_scenario_tree(const YAML::Node& root, const std::string& source_name);
 
 // The fingerprint Scenario::source_hash holds (16 hex digits of FNV-1a over the bytes), for
 // keys derived from scenarios (a sweep's design keys).

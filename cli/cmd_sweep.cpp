@@ -275,7 +275,7 @@ int run_sweep(const std::vector<std::string>& args) {
       ("poll", po::value(&slurm.poll_s)->default_value(slurm.poll_s), "slurm: seconds between squeue polls")
       ("no-figures", po::bool_switch(&no_figures), "no gnuplot figures (the sweep's and each design's)")
       ("max-memory", po::value(&max_memory_mb)->default_value(0),
-       "refuse a design input needing more than this many MiB to read (0 = half of physical memory)")
+       "each design's memory cap in MiB, passed to its run (0 = half of physical memory)")
       ("quiet,q", po::bool_switch(&quiet), "no progress display on stderr");
   po::positional_options_description pos;
   pos.add("input", 1);

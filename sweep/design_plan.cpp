@@ -301,20 +301,30 @@ SweepPlan plan_sweep(const SweepSpec& spec) {
       Outcome& out = outcomes[i];
       std::vector<std::pair<std::string, std::string>> named;
       for (const FieldSetting* st : d.settings) named.emplace_back(st->path, st->value_yaml);
+      // The design as a tree, checked by the scenario loader without writing and parsing its text
+      // again (parsing would be half the time); its text is then the base's with the values
+      // spliced in, or else the tree written out. Both read back as this tree.
+      YAML::Node root = YAML::Clone(own_base);
+      bool applied = true;
+      for (const FieldSetting* st : d.settings) {
+        std::string why;
+        if (!apply(root, *st, why)) {
+          out.culprit = st;
+          out.error.emplace(spec.path, st->line, st->path, why);
+          applied = false;
+          break;
+        }
+      }
+      if (!applied) continue;
+      try {
+        load_scenario_tree(root, spec.path + " (design " + d.id + ")");
+      } catch (const InputError& err) {
+        out.culprit = culprit(d.settings, err.field());
+        out.error.emplace(spec.path, out.culprit ? out.culprit->line : spec.base_line, err.field(), err.problem());
+        continue;
+      }
       std::string body;
       if (!splice(base_text, d.settings, targets, body)) {
-        YAML::Node root = YAML::Clone(own_base);
-        bool applied = true;
-        for (const FieldSetting* st : d.settings) {
-          std::string why;
-          if (!apply(root, *st, why)) {
-            out.culprit = st;
-            out.error.emplace(spec.path, st->line, st->path, why);
-            applied = false;
-            break;
-          }
-        }
-        if (!applied) continue;
         YAML::Emitter e;
         e << root;
         body = std::string(e.c_str()) + "\n";
@@ -327,16 +337,14 @@ SweepPlan plan_sweep(const SweepSpec& spec) {
                                          d.id, one_line_text(spec.name), one_line_text(spec.base_path),
                                          one_line_text(describe_settings(named))) +
                              body;
-      try {
-        load_scenario_text(design.scenario_yaml, spec.path + " (design " + d.id + ")");
-        // The header names the sweep and the base's path; renaming the sweep or giving its path
-        // another way changes neither the scenario nor the results, so the key leaves it out.
-        design.key = scenario_fingerprint(body + "\n" + options);
-        out.design = std::move(design);
-      } catch (const InputError& err) {
-        out.culprit = culprit(d.settings, err.field());
-        out.error.emplace(spec.path, out.culprit ? out.culprit->line : spec.base_line, err.field(), err.problem());
+      if (design.scenario_yaml.size() > kMaxScenarioBytes) {
+        out.error.emplace(spec.path, spec.base_line, "", "the design's scenario is larger than 1 MiB, the most a scenario may be");
+        continue;
       }
+      // The header names the sweep and the base's path; renaming the sweep or giving its path
+      // another way changes neither the scenario nor the results, so the key leaves it out.
+      design.key = scenario_fingerprint(body + "\n" + options);
+      out.design = std::move(design);
     }
   };
   run_worker_threads(threads, worker, [&] { next = drafts.size(); });

@@ -116,6 +116,27 @@ TEST(SweepSpec, KeyFollowsWhatChangesResultsAndNotTheThreads) {
   EXPECT_EQ(k, key("run: {runs: 100}\nname: renamed\n"));
 }
 
+// A field the base does not have, a list as a value and a field set twice take the tree route
+// (the text written out again); the text must read back as what was checked.
+TEST(SweepSpec, DesignsWrittenFromTheTreeReadBackAsChecked) {
+  const SweepPlan plan = plan_sweep(spec_of(
+      "set: {power.base_w: 30}\n"
+      "axes:\n  abstraction.window: [2, 3]\n  power.base_w: [31]\n  objectives: [[P_targ, E_energy]]\n"));
+  ASSERT_EQ(plan.designs.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    const Scenario sc = scenario_of(plan.designs[i]);
+    EXPECT_EQ(sc.window.mode, AbstractionWindow::Mode::offset);
+    EXPECT_EQ(sc.window.max_offset, static_cast<int>(i) + 2);
+    EXPECT_DOUBLE_EQ(sc.base_power_w, 31.0);  // the axis after `set`
+    EXPECT_EQ(sc.objectives, (std::vector<std::string>{"P_targ", "E_energy"}));
+  }
+  // Spliced designs keep the base file's comments; trees written out do not.
+  EXPECT_EQ(plan.designs[0].scenario_yaml.find("# tiny:"), std::string::npos);
+  const SweepPlan spliced = plan_sweep(spec_of("axes: {power.base_w: [31]}\n"));
+  EXPECT_NE(spliced.designs[0].scenario_yaml.find("# tiny:"), std::string::npos);
+  EXPECT_DOUBLE_EQ(scenario_of(spliced.designs[0]).base_power_w, 31.0);
+}
+
 TEST(SweepSpec, QuotedValuesKeepTheirMeaning) {
   const SweepPlan plan = plan_sweep(spec_of("designs:\n  - {name: \"robot #1\"}\n  - {name: '[x'}\n"));
   EXPECT_EQ(scenario_of(plan.designs[0]).name, "robot #1");
