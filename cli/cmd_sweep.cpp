@@ -371,8 +371,9 @@ int run_sweep(const std::vector<std::string>& args) {
     lo.max_memory_mb = max_memory_mb;
     lo.designs_total = plan.designs.size();
     lo.designs_done = already;
-    std::cout << fmt::format("local: {} designs at a time, {} thread{} each\n",
-                             std::max(1u, std::min<unsigned>(static_cast<unsigned>(to_run.size()), total_cores / std::max(1u, plan.threads_per_design))),
+    const unsigned at_once = std::max(
+        1u, std::min<unsigned>(static_cast<unsigned>(to_run.size()), total_cores / std::max(1u, plan.threads_per_design)));
+    std::cout << fmt::format("local: {} design{} at a time, {} thread{} each\n", at_once, at_once == 1 ? "" : "s",
                              plan.threads_per_design, plan.threads_per_design == 1 ? "" : "s");
     std::cout.flush();
     for (TaskOutcome& o : run_designs_locally(tasks, lo)) outcomes[o.id] = std::move(o);

@@ -130,27 +130,36 @@ void energy_by_axis(const SweepSummary& s, std::size_t axis, const std::string& 
 void fronts_overlaid(const SweepSummary& s, const std::string& dir, const std::string& out_dir, std::size_t max_memory,
                      SweepFigures& figs) {
   if (s.ranking.empty()) return;
-  std::string data = "# Pareto vertices of the cheapest designs: E_energy_J P_targ P_coll; one block per design\n";
+  std::string data = "# E_energy / P_targ trade-off of the cheapest designs (the front's vertices no other beats in both): E_energy_J P_targ P_coll; one block per design\n";
   std::vector<std::string> names;
   for (std::size_t i : s.ranking) {
     if (names.size() == kMaxFronts) break;
     const Design& d = *s.rows[i].design;
     const FrontFile f = read_front_json((fs::path(out_dir) / "designs" / d.id / "pareto.json").string(), max_memory);
+    // The front projected on (E_energy, P_targ) holds points another beats in both; only the
+    // trade-off curve is drawn: the vertices no other vertex of the design beats in these two.
     std::vector<ObjectiveValues> v = f.vertices;
-    std::sort(v.begin(), v.end(), [](const ObjectiveValues& a, const ObjectiveValues& b) { return a.energy_j < b.energy_j; });
+    std::sort(v.begin(), v.end(), [](const ObjectiveValues& a, const ObjectiveValues& b) {
+      return a.energy_j != b.energy_j ? a.energy_j < b.energy_j : a.p_targ > b.p_targ;
+    });
     data += "# " + d.id + "\n";
-    for (const ObjectiveValues& x : v) data += fmt::format("{} {} {}\n", x.energy_j, x.p_targ, x.p_coll);
+    double best_p = -1.0;
+    for (const ObjectiveValues& x : v)
+      if (x.p_targ > best_p) {
+        best_p = x.p_targ;
+        data += fmt::format("{} {} {}\n", x.energy_j, x.p_targ, x.p_coll);
+      }
     data += "\n\n";
     names.push_back(d.id);
   }
   write_file_atomically((fs::path(dir) / "fronts.dat").string(), data);
   std::string gp = terminal_lines(900, 600);
-  gp += fmt::format("set title {}\n", gnuplot_quote(fmt::format("{}: Pareto vertices of the {} cheapest designs meeting the requirements",
+  gp += fmt::format("set title {}\n", gnuplot_quote(fmt::format("{}: E_energy against P_targ on the fronts of the {} cheapest designs meeting the requirements",
                                                               s.plan->name, names.size())));
   gp += "set xlabel 'E_energy (J)'\nset ylabel 'P_targ'\nset key below\nset grid\nplot ";
   for (std::size_t k = 0; k < names.size(); ++k)
-    gp += fmt::format("{}'fronts.dat' index {} using 1:2 with points pt 7 ps 0.6 title {}", k ? ", \\\n     " : "", k,
-                      gnuplot_quote(names[k]));
+    gp += fmt::format("{}'fronts.dat' index {} using 1:2 with linespoints pt {} ps 0.7 title {}", k ? ", \\\n     " : "", k,
+                      k + 1, gnuplot_quote(names[k]));
   gp += "\n";
   write_file_atomically((fs::path(dir) / "fronts.gp").string(), gp);
   render(dir, "fronts", figs);

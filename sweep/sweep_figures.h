@@ -1,6 +1,6 @@
 // The figures of a sweep (gnuplot, SVG and PNG): the minimum energy meeting the requirements
 // against each axis, one line per combination of the other axes, and the Pareto fronts of the
-// cheapest designs overlaid (E_energy against P_targ). Data and scripts stay beside them.
+// cheapest designs overlaid (their E_energy against P_targ trade-off). Data and scripts stay beside them.
 #pragma once
 
 #include <string>
