@@ -122,15 +122,15 @@ std::vector<SweepRow> collect_rows(const SweepPlan& plan, const std::string& out
                                    bool slurm_job_running) {
   SlurmSubmission sub;
   const bool have_sub = read_submission(out, sub);
-  std::map<std::size_t, bool> in_sub;
-  if (have_sub)
-    for (std::size_t i : sub.indices) in_sub[i] = true;
   std::vector<SweepRow> rows;
   for (const Design& d : plan.designs) {
     SweepRow row;
     row.design = &d;
     const fs::path dir = design_dir(out, d);
     auto r = read_design_result(dir.string());
+    std::string job;  // the Slurm array and task that ran the design, if one did
+    std::size_t task = 0;
+    const bool in_sub = have_sub && sub.task_of(d.index, job, task);
     if (r && r->key == d.key) {
       if (r->answers.requirements_text != plan.requirements_text) {
         // The requirements changed since the design ran: the same MDP answers the new ones.
@@ -145,15 +145,15 @@ std::vector<SweepRow> collect_rows(const SweepPlan& plan, const std::string& out
       row.log = o->second.log;
       const std::string said = error_in_log((fs::path(out) / row.log).string());
       row.failure = o->second.failure + (said.empty() ? "" : ": " + said);
-    } else if (have_sub && in_sub.count(d.index) && slurm_job_running) {
-      row.failure = fmt::format("queued or running in Slurm job {}", sub.job_id);  // not run yet
-    } else if (have_sub && in_sub.count(d.index) &&
-               fs::exists(fs::path(out) / slurm_task_log(sub.job_id, d.index))) {
-      row.status = DesignStatus::failed;
-      row.log = slurm_task_log(sub.job_id, d.index);
-      const std::string said = error_in_log((fs::path(out) / row.log).string());
-      row.failure = fmt::format("Slurm task {}_{} ended without a result", sub.job_id, d.index) +
-                    (said.empty() ? "" : ": " + said);
+    } else if (in_sub) {
+      if (slurm_job_running) {
+        row.failure = fmt::format("queued or running in Slurm job {}", job);  // not run yet
+      } else if (fs::exists(fs::path(out) / slurm_task_log(job, task))) {
+        row.status = DesignStatus::failed;
+        row.log = slurm_task_log(job, task);
+        const std::string said = error_in_log((fs::path(out) / row.log).string());
+        row.failure = fmt::format("Slurm task {}_{} ended without a result", job, task) + (said.empty() ? "" : ": " + said);
+      }
     } else if (fs::exists(fs::path(out) / design_log_path(d.id))) {
       row.status = DesignStatus::failed;
       row.log = design_log_path(d.id);
@@ -273,6 +273,8 @@ int run_sweep(const std::vector<std::string>& args) {
       ("mem", po::value(&slurm.memory), "slurm: memory per design (sbatch --mem, e.g. 4G)")
       ("slurm-arg", po::value(&slurm.extra)->composing(), "slurm: a further sbatch option, e.g. --account=robots (repeatable)")
       ("poll", po::value(&slurm.poll_s)->default_value(slurm.poll_s), "slurm: seconds between squeue polls")
+      ("array-size", po::value(&slurm.array_size)->default_value(slurm.array_size),
+       "slurm: tasks per job array at most (below the cluster's MaxArraySize)")
       ("no-figures", po::bool_switch(&no_figures), "no gnuplot figures (the sweep's and each design's)")
       ("max-memory", po::value(&max_memory_mb)->default_value(0),
        "each design's memory cap in MiB, passed to its run (0 = half of physical memory)")
@@ -287,6 +289,8 @@ int run_sweep(const std::vector<std::string>& args) {
   if (engine != "local" && engine != "slurm")
     throw InputError("command line", 0, "--engine", "expected local or slurm, got \"" + engine + "\"");
   if (!(slurm.poll_s > 0 && slurm.poll_s <= 3600)) throw InputError("command line", 0, "--poll", "expected 0 < seconds <= 3600");
+  if (slurm.array_size < 1 || slurm.array_size > 1000000)
+    throw InputError("command line", 0, "--array-size", "expected 1 to 1000000 tasks per array");
   if (!design.empty() || !design_index.empty()) {
     if (!design.empty() && !design_index.empty())
       throw InputError("command line", 0, "--design", "give --design or --design-index, not both");
@@ -301,9 +305,9 @@ int run_sweep(const std::vector<std::string>& args) {
     bool running = false;
     if (read_submission(input, sub)) {
       try {
-        running = slurm_job_active(sub.job_id, slurm, input);
+        running = slurm_job_active(sub.job_ids(), slurm, input);
         if (running)
-          std::cerr << "note: Slurm job " << sub.job_id << " still has tasks queued or running; collect again when it ends\n";
+          std::cerr << "note: Slurm job " << sub.job_ids() << " still has tasks queued or running; collect again when it ends\n";
       } catch (const ExternalError&) {
         // No Slurm here (collecting on another machine): the design directories are what counts.
       }
@@ -339,12 +343,12 @@ int run_sweep(const std::vector<std::string>& args) {
     if (read_submission(out_dir, previous)) {
       bool running = false;
       try {
-        running = slurm_job_active(previous.job_id, slurm, out_dir);
+        running = slurm_job_active(previous.job_ids(), slurm, out_dir);
       } catch (const ExternalError&) {
         // No Slurm on this machine: that job is not ours to wait for.
       }
       if (running)
-        throw OutputBusyError("Slurm job " + previous.job_id + " of this sweep still has tasks queued or running in " +
+        throw OutputBusyError("Slurm job " + previous.job_ids() + " of this sweep still has tasks queued or running in " +
                               out_dir + "; wait for it (then `tradeoff sweep " + out_dir + " --collect`) or scancel it");
     }
   }
@@ -383,21 +387,26 @@ int run_sweep(const std::vector<std::string>& args) {
     slurm.cpus_per_task = plan.threads_per_design;
     slurm.force = force;
     slurm.max_memory_mb = max_memory_mb;
-    const SlurmSubmission sub = submit_design_array(plan.name, indices, this_executable(), out_dir, slurm);
-    write_submission(sub, out_dir);
-    std::cout << fmt::format("slurm: submitted job array {} ({} tasks, {} cpu{} each): {}\n", sub.job_id, indices.size(),
-                             slurm.cpus_per_task, slurm.cpus_per_task == 1 ? "" : "s", sub.script);
+    const SlurmSubmission sub = submit_design_arrays(plan.name, indices, this_executable(), out_dir, slurm);
+    if (sub.arrays.size() == 1)
+      std::cout << fmt::format("slurm: submitted job array {} ({} task{}, {} cpu{} each): {}\n", sub.job_ids(),
+                               indices.size(), indices.size() == 1 ? "" : "s", slurm.cpus_per_task, slurm.cpus_per_task == 1 ? "" : "s",
+                               sub.arrays[0].script);
+    else
+      std::cout << fmt::format("slurm: submitted job arrays {} ({} tasks in all, at most {} per array, {} cpu{} each)\n",
+                               sub.job_ids(), indices.size(), slurm.array_size, slurm.cpus_per_task,
+                               slurm.cpus_per_task == 1 ? "" : "s");
     std::cout.flush();
     if (no_wait) {
       staged.commit();
       std::cout << "collect the results when the job has ended: tradeoff sweep " << out_dir << " --collect\n";
       return kOk;
     }
-    Progress progress(fmt::format("sweep (Slurm job {})", sub.job_id), plan.designs.size(), "designs");
+    Progress progress(fmt::format("sweep (Slurm job {})", sub.job_ids()), plan.designs.size(), "designs");
     std::size_t shown = 0;
     progress.advance(already);
     shown = already;
-    wait_for_slurm_job(sub.job_id, slurm, out_dir, [&] {
+    wait_for_slurm_job(sub.job_ids(), slurm, out_dir, [&] {
       std::size_t now = already;
       for (const Design* d : to_run) now += finished(out_dir, *d) ? 1 : 0;
       if (now > shown) progress.advance(now - shown);

@@ -71,6 +71,19 @@ check "--force: every design submitted again" grep -q "4 to run, 0 already finis
 check "--force: a new job array" grep -q "submitted job array [0-9]* (4 tasks" "$work/force.out"
 check "--force: the same summary" cmp "$work/local/sweep.csv" "$work/slurm/sweep.csv"
 
+# Larger sweeps go as several arrays (here at most 3 tasks each), with the same results.
+"$tradeoff" sweep "$work/s.yaml" -o "$work/split" --engine slurm --poll 0.5 -q --array-size 3 > "$work/split.out" 2>&1
+check "--array-size 3: two job arrays" grep -q "submitted job arrays [0-9]*,[0-9]* (4 tasks in all, at most 3 per array" "$work/split.out"
+check "--array-size 3: the same summary" cmp "$work/local/sweep.csv" "$work/split/sweep.csv"
+# Resuming the tail: only d4 unfinished, submitted as task 0 of a one-task array.
+rm "$work/split/designs/d4/sweep-design.json"
+"$tradeoff" sweep "$work/s.yaml" -o "$work/split" --engine slurm --poll 0.5 -q > "$work/tail.out" 2>&1
+check "resume: one task for the one unfinished design" grep -q "1 to run, 3 already finished" "$work/tail.out"
+tail_job=$(sed -n 's/.*submitted job array \([0-9]*\) (1 task,.*/\1/p' "$work/tail.out")
+check "resume: design index 3 ran as task 0" grep -q "^3$" "$work/split/slurm/tasks-1.txt"
+check "resume: its log is logs/slurm-${tail_job}_0.log" test -s "$work/split/logs/slurm-${tail_job}_0.log"
+check "resume: the same summary" cmp "$work/local/sweep.csv" "$work/split/sweep.csv"
+
 # A job held in the queue: --collect lists its designs as not run yet (not failed), and a second
 # sweep into the same directory is refused (exit 6) instead of writing the designs twice.
 "$tradeoff" sweep "$work/s.yaml" -o "$work/held" --engine slurm --no-wait -q --slurm-arg=--begin=now+600 > "$work/held.out" 2>&1
