@@ -24,6 +24,7 @@
 #include "common/one_line_text.h"
 #include "common/progress.h"
 #include "common/staged_directory.h"
+#include "sweep/design_adoption.h"
 #include "sweep/design_plan.h"
 #include "sweep/design_result.h"
 #include "sweep/local_engine.h"
@@ -355,6 +356,18 @@ int run_sweep(const std::vector<std::string>& args) {
   write_plan(plan, out_dir);
   write_file_atomically((fs::path(out_dir) / "sweep.yaml").string(), read_bytes(input));
 
+  if (!force) {
+    const auto moves = adopt_finished_designs(plan, out_dir);
+    if (!moves.empty()) {
+      std::string list;
+      for (std::size_t k = 0; k < moves.size() && k < 8; ++k)
+        list += (k ? ", " : "") + moves[k].first + " -> " + moves[k].second;
+      if (moves.size() > 8) list += fmt::format(" and {} more", moves.size() - 8);
+      std::cout << fmt::format("kept {} finished design{} under {} new id{}: {}\n", moves.size(),
+                               moves.size() == 1 ? "" : "s", moves.size() == 1 ? "its" : "their",
+                               moves.size() == 1 ? "" : "s", list);
+    }
+  }
   std::vector<const Design*> to_run;
   for (const Design& d : plan.designs)
     if (force || !finished(out_dir, d)) to_run.push_back(&d);

@@ -110,6 +110,28 @@ TEST(SweepCli, ResumeSkipsFinishedDesignsAndRerunsOnlyWhatChanged) {
   EXPECT_EQ(slurp(dir / "out/sweep.csv"), csv301);
 }
 
+// A value inserted at the front of an axis renumbers every design after it: the finished ones
+// are moved to their new ids, not run again, and the results are those of a fresh sweep.
+TEST(SweepCli, FinishedDesignsFollowTheirNewIds) {
+  ScratchDir dir;
+  write(dir / "s.yaml", tiny_sweep());
+  ASSERT_EQ(run_cli({"sweep", dir / "s.yaml", "-o", dir / "out", "-q", "--no-figures"}, dir.path()).exit_code, 0);
+  const std::string mdp_d1 = slurp(dir / "out/designs/d1/mdp.json");  // on_power_w 4, boot 2
+  std::string text = tiny_sweep();
+  text.replace(text.find("[4, 8]"), 6, "[2, 4, 8]");
+  write(dir / "s.yaml", text);
+  const CliResult r = run_cli({"sweep", dir / "s.yaml", "-o", dir / "out", "-q", "--no-figures"}, dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("kept 4 finished designs under their new ids: d1 -> d3, d2 -> d4, d3 -> d5, d4 -> d6"),
+            std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("2 to run, 4 already finished"), std::string::npos) << r.out;
+  EXPECT_EQ(slurp(dir / "out/designs/d3/mdp.json"), mdp_d1);
+  ASSERT_EQ(run_cli({"sweep", dir / "s.yaml", "-o", dir / "fresh", "-q", "--no-figures"}, dir.path()).exit_code, 0);
+  EXPECT_EQ(slurp(dir / "out/sweep.csv"), slurp(dir / "fresh/sweep.csv"));
+  EXPECT_EQ(slurp(dir / "out/sweep.json"), slurp(dir / "fresh/sweep.json"));
+  for (const std::string& name : list_tree(dir / "out/designs")) EXPECT_EQ(name.find(".adopted-"), std::string::npos) << name;
+}
+
 TEST(SweepCli, SameSummariesForAnyThreadCount) {
   ScratchDir dir;
   write(dir / "s.yaml", tiny_sweep());
