@@ -14,7 +14,6 @@
 #include <map>
 #include <sstream>
 
-#include "abstraction/mdp_json.h"
 #include "abstraction/scenario_loader.h"
 #include "cli/command.h"
 #include "cli/options.h"
@@ -29,6 +28,7 @@
 #include "sweep/design_result.h"
 #include "sweep/local_engine.h"
 #include "sweep/slurm_engine.h"
+#include "sweep/sweep_collect.h"
 #include "sweep/sweep_figures.h"
 #include "sweep/sweep_spec.h"
 #include "sweep/sweep_summary.h"
@@ -57,22 +57,6 @@ std::string this_executable() {
   return p.string();
 }
 
-fs::path design_dir(const std::string& out, const Design& d) { return fs::path(out) / "designs" / d.id; }
-
-bool finished(const std::string& out, const Design& d) {
-  const auto r = read_design_result(design_dir(out, d).string());
-  return r && r->key == d.key;
-}
-
-// The last "tradeoff: error:" line of a log: what a failed design said.
-std::string error_in_log(const std::string& path) {
-  std::ifstream in(path);
-  std::string line, found;
-  while (std::getline(in, line))
-    if (line.rfind("tradeoff: error: ", 0) == 0) found = line.substr(17);
-  return found;
-}
-
 int run_one_design(const std::string& out_dir, const std::string& id, bool by_index, unsigned threads, bool force,
                    bool quiet, double max_memory_mb) {
   const std::size_t memory_cap = memory_cap_bytes(max_memory_mb);
@@ -89,8 +73,8 @@ int run_one_design(const std::string& out_dir, const std::string& id, bool by_in
     d = plan.find(id);
     if (!d) throw InputError("command line", 0, "--design", "no design " + id + " in " + out_dir + "/plan.json");
   }
-  const fs::path dir = design_dir(out_dir, *d);
-  if (!force && finished(out_dir, *d)) {
+  const fs::path dir(design_dir(out_dir, *d));
+  if (!force && design_finished(out_dir, *d)) {
     std::cout << "design " << d->id << ": already finished (its result matches the plan); --force runs it again\n";
     return kOk;
   }
@@ -115,55 +99,6 @@ int run_one_design(const std::string& out_dir, const std::string& id, bool by_in
   write_design_result(r, dir.string());
   std::cout << "design " << d->id << ": finished in " << fmt::format("{:.1f}", r.wall_s) << " s\n";
   return kOk;
-}
-
-// The rows of the summary from what OUT holds now. `outcomes` are this invocation's local runs.
-std::vector<SweepRow> collect_rows(const SweepPlan& plan, const std::string& out,
-                                   const std::map<std::string, TaskOutcome>& outcomes, std::size_t memory_cap,
-                                   bool slurm_job_running) {
-  SlurmSubmission sub;
-  const bool have_sub = read_submission(out, sub);
-  std::vector<SweepRow> rows;
-  for (const Design& d : plan.designs) {
-    SweepRow row;
-    row.design = &d;
-    const fs::path dir = design_dir(out, d);
-    auto r = read_design_result(dir.string());
-    std::string job;  // the Slurm array and task that ran the design, if one did
-    std::size_t task = 0;
-    const bool in_sub = have_sub && sub.task_of(d.index, job, task);
-    if (r && r->key == d.key) {
-      if (r->answers.requirements_text != plan.requirements_text) {
-        // The requirements changed since the design ran: the same MDP answers the new ones.
-        const TriangularMdp mdp = read_mdp_json((dir / "mdp.json").string(), memory_cap);
-        r->answers = answer_requirements(mdp, plan.requirements, plan.requirements_text);
-        write_design_result(*r, dir.string());
-      }
-      row.status = DesignStatus::done;
-      row.result = std::move(r);
-    } else if (auto o = outcomes.find(d.id); o != outcomes.end() && !o->second.ok) {
-      row.status = DesignStatus::failed;
-      row.log = o->second.log;
-      const std::string said = error_in_log((fs::path(out) / row.log).string());
-      row.failure = o->second.failure + (said.empty() ? "" : ": " + said);
-    } else if (in_sub) {
-      if (slurm_job_running) {
-        row.failure = fmt::format("queued or running in Slurm job {}", job);  // not run yet
-      } else if (fs::exists(fs::path(out) / slurm_task_log(job, task))) {
-        row.status = DesignStatus::failed;
-        row.log = slurm_task_log(job, task);
-        const std::string said = error_in_log((fs::path(out) / row.log).string());
-        row.failure = fmt::format("Slurm task {}_{} ended without a result", job, task) + (said.empty() ? "" : ": " + said);
-      }
-    } else if (fs::exists(fs::path(out) / design_log_path(d.id))) {
-      row.status = DesignStatus::failed;
-      row.log = design_log_path(d.id);
-      const std::string said = error_in_log((fs::path(out) / row.log).string());
-      row.failure = "ended without a result" + (said.empty() ? std::string() : ": " + said);
-    }
-    rows.push_back(std::move(row));
-  }
-  return rows;
 }
 
 // Rebuilds the summary files and figures from the design directories, staged into OUT together.
@@ -370,7 +305,7 @@ int run_sweep(const std::vector<std::string>& args) {
   }
   std::vector<const Design*> to_run;
   for (const Design& d : plan.designs)
-    if (force || !finished(out_dir, d)) to_run.push_back(&d);
+    if (force || !design_finished(out_dir, d)) to_run.push_back(&d);
   const std::size_t already = plan.designs.size() - to_run.size();
   const unsigned total_cores = resolve_threads(cores);
   std::cout << fmt::format("sweep {}: {} designs planned and checked in {:.2f} s; {} to run, {} already finished\n",
@@ -421,7 +356,7 @@ int run_sweep(const std::vector<std::string>& args) {
     shown = already;
     wait_for_slurm_job(sub.job_ids(), slurm, out_dir, [&] {
       std::size_t now = already;
-      for (const Design* d : to_run) now += finished(out_dir, *d) ? 1 : 0;
+      for (const Design* d : to_run) now += design_finished(out_dir, *d) ? 1 : 0;
       if (now > shown) progress.advance(now - shown);
       shown = std::max(shown, now);
     });
