@@ -357,7 +357,7 @@ int run_sweep(const std::vector<std::string>& args) {
     wait_for_slurm_job(sub.job_ids(), slurm, out_dir, [&] {
       std::size_t now = already;
       for (const Design* d : to_run) now += design_finished(out_dir, *d) ? 1 : 0;
-      if (now > shown) progress.advance(now - shown);
+      progress.advance(now > shown ? now - shown : 0);  // also redraws the clock between designs
       shown = std::max(shown, now);
     });
   }

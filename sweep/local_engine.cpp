@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
+#include <thread>
 #include <filesystem>
 #include <fmt/format.h>
 #include <mutex>
@@ -29,10 +31,18 @@ std::vector<TaskOutcome> run_designs_locally(const std::vector<DesignTask>& task
   const unsigned threads = std::max(1u, opt.threads_per_design);
   const unsigned slots = static_cast<unsigned>(
       std::min<std::size_t>(tasks.size(), std::max(1u, opt.cores / threads)));
-  std::atomic<std::size_t> next{0};
+  std::atomic<std::size_t> next{0}, ended{0};
   Progress progress("sweep", opt.designs_total, "designs");
   if (opt.designs_done > 0) progress.advance(opt.designs_done);
-  auto worker = [&](unsigned) {
+  auto worker = [&](unsigned t) {
+    if (t == 0) {
+      // Designs take minutes: the line's clock and time left move on between them too.
+      while (ended < order.size()) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(250));
+        progress.advance(0);
+      }
+      return;
+    }
     for (std::size_t k = next++; k < order.size(); k = next++) {
       const DesignTask& t = tasks[order[k]];
       TaskOutcome& o = outcomes[order[k]];
@@ -46,14 +56,25 @@ std::vector<TaskOutcome> run_designs_locally(const std::vector<DesignTask>& task
         spec.argv.push_back(fmt::format("{}", opt.max_memory_mb));
       }
       spec.log_path = (fs::path(opt.out_dir) / o.log).string();
-      const ProcessResult r = run_process(spec);
-      o.wall_s = r.elapsed_s;
-      o.ok = r.status == ProcessStatus::exited && r.exit_code == 0;
-      if (!o.ok) o.failure = "tradeoff run of the design: " + describe(r, 0.0);
+      try {
+        const ProcessResult r = run_process(spec);
+        o.wall_s = r.elapsed_s;
+        o.ok = r.status == ProcessStatus::exited && r.exit_code == 0;
+        if (!o.ok) o.failure = "tradeoff run of the design: " + describe(r, 0.0);
+      } catch (const std::exception& e) {
+        // Its log cannot be created (no space, permission): this design fails, the others go on.
+        o.ok = false;
+        o.failure = std::string("could not start the design: ") + e.what();
+      }
       progress.advance();
+      ++ended;
     }
   };
-  run_worker_threads(slots, worker, [&] { next = order.size(); });
+  // Thread 0 keeps the progress line moving; threads 1..slots run the designs.
+  run_worker_threads(slots + 1, worker, [&] {
+    next = order.size();
+    ended = order.size();
+  });
   return outcomes;
 }
 
