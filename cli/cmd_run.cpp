@@ -19,6 +19,7 @@
 #include "cli/options.h"
 #include "cli/pipeline.h"
 #include "common/atomic_file.h"
+#include "common/file_bytes.h"
 #include "common/input_error.h"
 #include "common/staged_directory.h"
 #include "exporters/robust_model_writer.h"
@@ -36,17 +37,6 @@ namespace tradeoff::cli {
 namespace {
 
 namespace fs = std::filesystem;
-
-double seconds_since(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
-
-std::string read_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 void write_design_points_csv(const std::vector<DesignPoint>& points, const std::string& path) {
   AtomicFile f(path);
@@ -122,7 +112,7 @@ int run_run(const std::vector<std::string>& args) {
   check_output_reuse(out_dir, sc, ab.force);
   const fs::path out(staged.path());
   write_scenario_stamp(staged.path(), sc);
-  write_file_atomically((out / "scenario.yaml").string(), read_bytes(scenario_path));
+  write_file_atomically((out / "scenario.yaml").string(), read_file_bytes(scenario_path));
 
   // 1. Abstraction and every model format.
   BuildStats stats;

@@ -14,11 +14,11 @@
 #include <map>
 #include <sstream>
 
-#include "abstraction/scenario_loader.h"
 #include "cli/command.h"
 #include "cli/options.h"
 #include "cli/pipeline.h"
 #include "common/atomic_file.h"
+#include "common/file_bytes.h"
 #include "common/input_error.h"
 #include "common/one_line_text.h"
 #include "common/progress.h"
@@ -38,17 +38,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using namespace tradeoff::sweep;
-
-double seconds_since(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
-
-std::string read_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 std::string this_executable() {
   std::error_code ec;
@@ -139,9 +128,7 @@ int write_summaries(const SweepPlan& plan, StagedDirectory& staged, const std::s
   std::cout << "\n";
   if (!s.ranking.empty()) {
     const SweepRow& best = s.rows[s.ranking.front()];
-    std::string params;
-    for (std::size_t p = 0; p < plan.parameter_names.size(); ++p)
-      params += (params.empty() ? "" : ", ") + plan.parameter_names[p] + " = " + best.design->parameters[p];
+    const std::string params = parameters_text(plan, *best.design);
     const ObjectiveValues& c = best.result->answers.cheapest;
     std::cout << fmt::format("best: {} ({}): min E_energy {:.1f} J at P_targ {:.4f}, P_coll {:.4f}; {} of {} designs meet {}\n",
                              best.design->id, one_line_text(params), c.energy_j, c.p_targ, c.p_coll, s.ranking.size(),
@@ -172,13 +159,14 @@ void check_sweep_output(const std::string& out, bool force) {
   }
 }
 
-double design_cost(const std::string& yaml) {
-  // Particles times waypoints: what the abstraction's time grows with (a rough order for LPT).
+// True while the Slurm job recorded in OUT still has tasks queued or running; false also where
+// Slurm cannot be asked (another machine): then the design directories are all there is.
+bool recorded_slurm_job_running(const std::string& out, const SlurmOptions& slurm, SlurmSubmission& sub) {
+  if (!read_submission(out, sub)) return false;
   try {
-    const Scenario sc = load_scenario_text(yaml, "plan");
-    return static_cast<double>(sc.particles) * static_cast<double>(sc.waypoints.size() + 1);
-  } catch (const InputError&) {
-    return 1.0;
+    return slurm_job_active(sub.job_ids(), slurm, out);
+  } catch (const ExternalError&) {
+    return false;
   }
 }
 
@@ -238,16 +226,9 @@ int run_sweep(const std::vector<std::string>& args) {
     const SweepPlan plan = read_plan(input);
     StagedDirectory staged(input);
     SlurmSubmission sub;
-    bool running = false;
-    if (read_submission(input, sub)) {
-      try {
-        running = slurm_job_active(sub.job_ids(), slurm, input);
-        if (running)
-          std::cerr << "note: Slurm job " << sub.job_ids() << " still has tasks queued or running; collect again when it ends\n";
-      } catch (const ExternalError&) {
-        // No Slurm here (collecting on another machine): the design directories are what counts.
-      }
-    }
+    const bool running = recorded_slurm_job_running(input, slurm, sub);
+    if (running)
+      std::cerr << "note: Slurm job " << sub.job_ids() << " still has tasks queued or running; collect again when it ends\n";
     return write_summaries(plan, staged, input, {}, !no_figures, memory_cap, 0.0, running);
   }
   if (out_dir.empty() && !dry_run) throw InputError("command line", 0, "--output", "required: where to write the sweep (-o OUT)");
@@ -261,35 +242,19 @@ int run_sweep(const std::vector<std::string>& args) {
   if (threads_per_design > 0) plan.threads_per_design = threads_per_design;
   const double t_plan = seconds_since(start);
   if (dry_run) {
-    for (const Design& d : plan.designs) {
-      std::string params;
-      for (std::size_t p = 0; p < plan.parameter_names.size(); ++p)
-        params += (params.empty() ? "" : ", ") + plan.parameter_names[p] + " = " + d.parameters[p];
-      std::cout << d.id << "  " << one_line_text(params) << "\n";
-    }
+    for (const Design& d : plan.designs) std::cout << d.id << "  " << one_line_text(parameters_text(plan, d)) << "\n";
     std::cout << fmt::format("sweep {}: {} designs planned and checked in {:.3f} s (dry run: nothing written)\n",
                              one_line_text(plan.name), plan.designs.size(), t_plan);
     return kOk;
   }
   check_sweep_output(out_dir, force);
   StagedDirectory staged(out_dir);
-  {
-    // The designs of a Slurm job still in the queue would be written twice.
-    SlurmSubmission previous;
-    if (read_submission(out_dir, previous)) {
-      bool running = false;
-      try {
-        running = slurm_job_active(previous.job_ids(), slurm, out_dir);
-      } catch (const ExternalError&) {
-        // No Slurm on this machine: that job is not ours to wait for.
-      }
-      if (running)
-        throw OutputBusyError("Slurm job " + previous.job_ids() + " of this sweep still has tasks queued or running in " +
-                              out_dir + "; wait for it (then `tradeoff sweep " + out_dir + " --collect`) or scancel it");
-    }
-  }
+  // The designs of a Slurm job still in the queue would be written twice.
+  if (SlurmSubmission previous; recorded_slurm_job_running(out_dir, slurm, previous))
+    throw OutputBusyError("Slurm job " + previous.job_ids() + " of this sweep still has tasks queued or running in " +
+                          out_dir + "; wait for it (then `tradeoff sweep " + out_dir + " --collect`) or scancel it");
   write_plan(plan, out_dir);
-  write_file_atomically((fs::path(out_dir) / "sweep.yaml").string(), read_bytes(input));
+  write_file_atomically((fs::path(out_dir) / "sweep.yaml").string(), read_file_bytes(input));
 
   if (!force) {
     const auto moves = adopt_finished_designs(plan, out_dir);
@@ -313,7 +278,7 @@ int run_sweep(const std::vector<std::string>& args) {
   std::map<std::string, TaskOutcome> outcomes;
   if (!to_run.empty() && engine == "local") {
     std::vector<DesignTask> tasks;
-    for (const Design* d : to_run) tasks.push_back({d->id, design_cost(d->scenario_yaml)});
+    for (const Design* d : to_run) tasks.push_back({d->id, d->cost});
     LocalEngineOptions lo;
     lo.tradeoff_exe = this_executable();
     lo.out_dir = fs::absolute(out_dir).string();

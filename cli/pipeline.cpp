@@ -166,4 +166,8 @@ void print_abstraction_summary(std::ostream& out, const Scenario& sc, const Tria
                        mdp.provenance().timeouts);
 }
 
+double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
 }  // namespace tradeoff::cli

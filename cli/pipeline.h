@@ -3,6 +3,7 @@
 // MDP with progress, writing every export format, and the summary lines.
 #pragma once
 
+#include <chrono>
 #include <iosfwd>
 #include <string>
 
@@ -67,6 +68,9 @@ TriangularMdp abstract_held_out(const Scenario& sc, AbstractionOptions ab, std::
 // Reads OUT/mdp-held-out.json and checks that it is a held-out MDP of `main`: same scenario and
 // particle count, another seed. InputError naming the file otherwise, or when it is missing.
 TriangularMdp read_held_out_mdp(const std::string& out_dir, const TriangularMdp& main, std::size_t max_memory_bytes);
+
+// Wall time since `t` in seconds, for the commands' timing lines.
+double seconds_since(std::chrono::steady_clock::time_point t);
 
 void print_abstraction_summary(std::ostream& out, const Scenario& sc, const TriangularMdp& mdp,
                                const BuildStats& stats);

@@ -15,6 +15,7 @@
 
 #include "abstraction/scenario_loader.h"
 #include "common/atomic_file.h"
+#include "common/file_bytes.h"
 #include "common/input_error.h"
 #include "common/one_line_text.h"
 #include "common/worker_threads.h"
@@ -29,10 +30,7 @@ std::string read_file(const std::string& path, const std::string& cited_as, int 
   if (!fs::is_regular_file(path, ec)) throw InputError(cited_as, line, "base", "the base scenario " + path + " is not a file");
   if (fs::file_size(path, ec) > kMaxScenarioBytes)
     throw InputError(cited_as, line, "base", "the base scenario " + path + " is larger than a scenario may be");
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return read_file_bytes(path);
 }
 
 // The node a dotted path names, or an undefined node.
@@ -316,8 +314,10 @@ SweepPlan plan_sweep(const SweepSpec& spec) {
         }
       }
       if (!applied) continue;
+      double cost = 1.0;
       try {
-        load_scenario_tree(root, spec.path + " (design " + d.id + ")");
+        const Scenario sc = load_scenario_tree(root, spec.path + " (design " + d.id + ")");
+        cost = static_cast<double>(sc.particles) * static_cast<double>(sc.waypoints.size() + 1);
       } catch (const InputError& err) {
         out.culprit = culprit(d.settings, err.field());
         out.error.emplace(spec.path, out.culprit ? out.culprit->line : spec.base_line, err.field(), err.problem());
@@ -333,6 +333,7 @@ SweepPlan plan_sweep(const SweepSpec& spec) {
       design.id = d.id;
       design.index = i;
       design.parameters = d.parameters;
+      design.cost = cost;
       design.scenario_yaml = fmt::format("# Design {} of the sweep {} (written by `tradeoff sweep`): {}\n# with {}.\n",
                                          d.id, one_line_text(spec.name), one_line_text(spec.base_path),
                                          one_line_text(describe_settings(named))) +

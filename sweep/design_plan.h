@@ -20,6 +20,9 @@ struct Design {
   // Fingerprint of the resolved scenario and of the run options that change results: a design
   // directory whose result file carries this key is finished and is not run again.
   std::string key;
+  // Particles times (waypoints + 1), what the abstraction's time grows with: the local engine
+  // starts the largest first. Known after planning, not kept in plan.json.
+  double cost = 1.0;
 };
 
 struct SweepPlan {

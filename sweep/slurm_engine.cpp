@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "common/atomic_file.h"
+#include "common/file_bytes.h"
 #include "common/input_error.h"
 #include "driver/process_runner.h"
 
@@ -16,13 +17,6 @@ namespace tradeoff::sweep {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 // A word for /bin/sh: single quotes, with embedded single quotes closed and escaped.
 std::string shell_quote(const std::string& s) {
@@ -114,7 +108,7 @@ SlurmArray submit_array(const std::string& job_name, std::size_t number, const s
     throw ExternalError("sbatch refused the sweep's job array " + a.script + ": " + describe(r, spec.timeout_s),
                         spec.log_path);
   // --parsable prints "JOBID" or "JOBID;CLUSTER" (possibly after warnings on other lines).
-  std::istringstream lines(read_text(spec.log_path));
+  std::istringstream lines(read_file_bytes(spec.log_path));
   for (std::string line; std::getline(lines, line);) {
     const std::string id = line.substr(0, line.find(';'));
     if (!id.empty() && id.find_first_not_of("0123456789") == std::string::npos) a.job_id = id;
@@ -185,7 +179,7 @@ bool slurm_job_active(const std::string& job_id, const SlurmOptions& opt, const 
   const ProcessResult r = run_process(spec);
   if (r.status == ProcessStatus::failed_to_start)
     throw ExternalError("squeue (" + spec.argv[0] + ") could not be started: " + r.start_error, spec.log_path);
-  const std::string text = read_text(spec.log_path);
+  const std::string text = read_file_bytes(spec.log_path);
   if (r.status == ProcessStatus::exited && r.exit_code != 0 && text.find("Invalid job id") != std::string::npos)
     return false;  // finished long enough ago that Slurm has forgotten it
   if (r.status != ProcessStatus::exited || r.exit_code != 0)

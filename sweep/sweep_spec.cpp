@@ -9,6 +9,7 @@
 #include <set>
 #include <sstream>
 
+#include "common/file_bytes.h"
 #include "common/input_error.h"
 
 namespace tradeoff::sweep {
@@ -294,12 +295,9 @@ SweepSpec load_sweep_spec(const std::string& path) {
   if (!fs::is_regular_file(status)) throw InputError(path, 0, "", "not a regular file");
   if (fs::file_size(path, ec) > kMaxSweepFileBytes)
     throw InputError(path, 0, "", fmt::format("larger than {} bytes; not a sweep file", kMaxSweepFileBytes));
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "", "cannot be read");
-  std::ostringstream ss;
-  ss << in.rdbuf();
+  if (!std::ifstream(path, std::ios::binary)) throw InputError(path, 0, "", "cannot be read");
   const std::string dir = fs::path(path).parent_path().string();
-  return load_sweep_spec_text(ss.str(), path, dir.empty() ? "." : dir);
+  return load_sweep_spec_text(read_file_bytes(path), path, dir.empty() ? "." : dir);
 }
 
 }  // namespace tradeoff::sweep

@@ -48,14 +48,14 @@ std::string fidelity_text(const DesignResult& r) {
                                       : fmt::format("{} of {} inconsistent", r.fidelity_inconsistent, r.fidelity_values);
 }
 
+}  // namespace
+
 std::string parameters_text(const SweepPlan& plan, const Design& d) {
   std::string s;
   for (std::size_t p = 0; p < plan.parameter_names.size(); ++p)
     s += (s.empty() ? "" : ", ") + plan.parameter_names[p] + " = " + d.parameters[p];
   return s;
 }
-
-}  // namespace
 
 const char* design_status_name(DesignStatus s) {
   switch (s) {

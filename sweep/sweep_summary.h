@@ -27,6 +27,9 @@ struct SweepRow {
 // Design a dominates design b under the requirements when both are finished, a meets them, and a
 // is at least as good in all of (min E_energy meeting them, max P_targ and min P_coll under the
 // others) and better in one; a design that meets them dominates every finished one that does not.
+// "computer = IPC2, localization_module.on_power_w = 4": a design's parameters for people.
+std::string parameters_text(const SweepPlan& plan, const Design& d);
+
 bool dominates_under_requirements(const DesignResult& a, const DesignResult& b);
 
 struct SweepSummary {
