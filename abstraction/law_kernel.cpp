@@ -22,7 +22,13 @@ namespace tradeoff {
 namespace TRADEOFF_KERNEL_NS {
 namespace {
 
-constexpr std::size_t kLaneBlock = 16;  // a vector of 16 floats (Box-Muller) per block
+// A block is one vector of floats (Box-Muller's width): the smaller the block, the fewer idle
+// lanes a triggered law's tail of a few running particles carries through every step.
+#if defined(__AVX512F__)
+constexpr std::size_t kLaneBlock = 16;
+#else
+constexpr std::size_t kLaneBlock = 8;
+#endif
 struct Lanes {
   std::size_t count = 0;  // padded size
   std::array<std::vector<double>, kMaxStateDim> x, xh;
@@ -37,7 +43,7 @@ struct Lanes {
   // cos and sin of the true heading x[3] and of the estimate's xh[3] (unicycle and rover).
   std::vector<double> cos_x, sin_x, cos_e, sin_e;
   std::array<std::vector<float>, 6> scratch;  // Box-Muller's intermediate arrays
-  std::vector<std::int64_t> cell;              // raster cell of each lane (collide_lanes)
+  std::vector<std::int32_t> cell;              // raster cell of each lane (collide_lanes)
   std::vector<std::uint8_t> cell_class;        // and that cell's class
 
   // flatten: every vector operation inlined here, none left as shared code (see the top).
@@ -163,15 +169,18 @@ std::size_t collide_lanes(Lanes& L, const CollisionMap& coll) {
   const std::size_t n = L.count;
   const double* __restrict x = L.x[0].data();
   const double* __restrict y = L.x[1].data();
-  std::int64_t* __restrict cell = L.cell.data();
+  // 32-bit cell indices (the raster has at most 2^22 cells): AVX2 converts doubles to 32-bit
+  // integers in vectors but has no conversion to 64-bit ones, which left this loop scalar.
+  static_assert(CollisionMap::kMaxCells < (std::size_t{1} << 31), "cell indices must fit 32 bits");
+  std::int32_t* __restrict cell = L.cell.data();
   const double nx = r.nx, ny = r.ny;
-  const std::int64_t last_x = r.nx - 1, last_y = r.ny - 1;
+  const std::int32_t last_x = r.nx - 1, last_y = r.ny - 1, row = r.nx;
   for (std::size_t l = 0; l < n; ++l) {
     const double fx = (x[l] - r.x0) * r.inv_cell, fy = (y[l] - r.y0) * r.inv_cell;
     const bool inside = fx >= 0.0 && fy >= 0.0 && fx <= nx && fy <= ny;  // false for NaN
-    const std::int64_t ix = std::min(static_cast<std::int64_t>(inside ? fx : 0.0), last_x);
-    const std::int64_t iy = std::min(static_cast<std::int64_t>(inside ? fy : 0.0), last_y);
-    cell[l] = inside ? iy * r.nx + ix : -1;
+    const std::int32_t ix = std::min(static_cast<std::int32_t>(inside ? fx : 0.0), last_x);
+    const std::int32_t iy = std::min(static_cast<std::int32_t>(inside ? fy : 0.0), last_y);
+    cell[l] = inside ? iy * row + ix : -1;
   }
   // The cell's class per lane (a byte load each), then the verdict for blocked cells in one
   // vectorizable pass; only lanes in mixed cells take the exact test, in a second pass.
