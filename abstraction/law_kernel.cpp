@@ -9,6 +9,20 @@
 // Everything here but run_law_tile has internal linkage, and every inline function it uses must
 // be inlined: an out-of-line copy would be shared with files built for a lesser instruction set
 // (the test kernel_objects_share_no_code checks it).
+// Philox's 32x32 -> 64-bit multiply as Random123 lets a platform supply it: the high half from
+// this function and the low half as a plain 32-bit product. Same values as the library's default
+// (one 64-bit product split in two), but on AVX2 GCC vectorizes it without the widening shuffles.
+// Must precede every include that reaches Random123/philox.h.
+#if defined(__AVX2__) && !defined(__AVX512F__)
+#include <cstdint>
+static inline std::uint32_t tradeoff_philox_mulhi32(std::uint32_t a, std::uint32_t b) {
+  return static_cast<std::uint32_t>((static_cast<std::uint64_t>(a) * b) >> 32);
+}
+#define R123_USE_64BIT 0
+#define R123_USE_MULHILO32_MULHI_INTRIN 1
+#define R123_MULHILO32_MULHI_INTRIN tradeoff_philox_mulhi32
+#endif
+
 #include "abstraction/law_kernel.h"
 
 #include <algorithm>
@@ -138,25 +152,37 @@ void box_muller_lanes(Lanes& L, const std::uint32_t* __restrict a, const std::ui
 #endif
 }
 
-// noise[d][l] = standard normals for (slot[l] + offset, step) of `stream`, all lanes at once;
-// only noise[0..1] when `dim` is 2 (the other two would be multiplied by zero).
-void draw_normals(Lanes& L, const RandomStream& stream, std::uint32_t step, std::uint32_t offset, int dim) {
-  const std::size_t n = L.count;
-  const auto key = stream.key();
+// The Philox words for (slot[l] + offset, step) of `stream`, all lanes at once. On AVX2 in
+// 128-bit vectors: the 32-bit multiplies' high halves come from vpmuludq on even and odd words,
+// and in 256-bit vectors the shuffles that put them back together cross the register's halves,
+// which made this loop about 1.5 times slower. The C function, not RandomStream::Philox: it has
+// internal linkage, so this file's build of it is never shared (see the top).
+#if defined(__AVX2__) && !defined(__AVX512F__)
+__attribute__((target("prefer-vector-width=128")))
+#endif
+void philox_lanes(std::size_t n, const RandomStream& stream, std::uint32_t step, std::uint32_t offset,
+                  const std::uint32_t* __restrict slot, std::uint32_t* __restrict r0, std::uint32_t* __restrict r1,
+                  std::uint32_t* __restrict r2, std::uint32_t* __restrict r3) {
+  const RandomStream::Philox::key_type key = stream.key();
   const std::uint32_t w2 = stream.word2(), w3 = stream.word3();
-  const std::uint32_t* __restrict slot = L.slot.data();
-  std::uint32_t* __restrict r0 = L.raw[0].data();
-  std::uint32_t* __restrict r1 = L.raw[1].data();
-  std::uint32_t* __restrict r2 = L.raw[2].data();
-  std::uint32_t* __restrict r3 = L.raw[3].data();
   for (std::size_t l = 0; l < n; ++l) {
     const RandomStream::Philox::ctr_type ctr = {{slot[l] + offset, step, w2, w3}};
-    const auto r = RandomStream::Philox()(ctr, key);
+    const RandomStream::Philox::ctr_type r = philox4x32_R(RandomStream::Philox::rounds, ctr, key);
     r0[l] = r.v[0];
     r1[l] = r.v[1];
     r2[l] = r.v[2];
     r3[l] = r.v[3];
   }
+}
+
+// noise[d][l] = standard normals for (slot[l] + offset, step) of `stream`, all lanes at once;
+// only noise[0..1] when `dim` is 2 (the other two would be multiplied by zero).
+void draw_normals(Lanes& L, const RandomStream& stream, std::uint32_t step, std::uint32_t offset, int dim) {
+  std::uint32_t* r0 = L.raw[0].data();
+  std::uint32_t* r1 = L.raw[1].data();
+  std::uint32_t* r2 = L.raw[2].data();
+  std::uint32_t* r3 = L.raw[3].data();
+  philox_lanes(L.count, stream, step, offset, L.slot.data(), r0, r1, r2, r3);
   box_muller_lanes(L, r0, r1, L.noise[0].data(), L.noise[1].data());
   if (dim > 2) box_muller_lanes(L, r2, r3, L.noise[2].data(), L.noise[3].data());
 }
@@ -189,17 +215,19 @@ std::size_t collide_lanes(Lanes& L, const CollisionMap& coll) {
   for (std::size_t l = 0; l < n; ++l) cls[l] = cell[l] < 0 ? CollisionMap::kBlockedCell : cells[cell[l]];
   double* __restrict running = L.running.data();
   std::uint8_t* __restrict lane_collided = L.collided.data();
-  std::size_t collided = 0;
-  bool any_mixed = false;
+  std::size_t collided = 0, mixed = 0;
+  // Bitwise, not short-circuit, operators: a branch per lane kept this loop scalar.
   for (std::size_t l = 0; l < n; ++l) {
-    const bool runs = running[l] != 0.0;
-    const bool hit = runs && cls[l] == CollisionMap::kBlockedCell;
-    any_mixed = any_mixed || (runs && cls[l] == CollisionMap::kMixedCell);
-    lane_collided[l] = static_cast<std::uint8_t>(lane_collided[l] | (hit ? 1 : 0));
-    running[l] = hit ? 0.0 : running[l];
-    collided += hit ? 1 : 0;
+    const std::uint8_t c = cls[l];
+    const double r = running[l];
+    const std::uint8_t runs = r != 0.0;
+    const std::uint8_t hit = runs & (c == CollisionMap::kBlockedCell);
+    mixed += runs & (c == CollisionMap::kMixedCell);
+    lane_collided[l] |= hit;
+    running[l] = hit ? 0.0 : r;
+    collided += hit;
   }
-  if (any_mixed)
+  if (mixed > 0)
     for (std::size_t l = 0; l < n; ++l)
       if (running[l] != 0.0 && cls[l] == CollisionMap::kMixedCell && coll.clearance(x[l], y[l]) < 0.0) {
         lane_collided[l] = 1;
