@@ -157,8 +157,9 @@ void box_muller_lanes(Lanes& L, const std::uint32_t* __restrict a, const std::ui
 // and in 256-bit vectors the shuffles that put them back together cross the register's halves,
 // which made this loop about 1.5 times slower. The C function, not RandomStream::Philox: it has
 // internal linkage, so this file's build of it is never shared (see the top).
+// noinline: inlined into its caller it would take the caller's vector width.
 #if defined(__AVX2__) && !defined(__AVX512F__)
-__attribute__((target("prefer-vector-width=128")))
+__attribute__((noinline, target("prefer-vector-width=128")))
 #endif
 void philox_lanes(std::size_t n, const RandomStream& stream, std::uint32_t step, std::uint32_t offset,
                   const std::uint32_t* __restrict slot, std::uint32_t* __restrict r0, std::uint32_t* __restrict r1,
