@@ -10,9 +10,12 @@
 
 namespace tradeoff {
 
-// Particles simulated together through a whole law: enough lanes for the vector loops, few
-// enough that their arrays (about 250 bytes per particle) stay in the core's L1 cache.
-constexpr std::size_t kTileParticles = 128;
+// Particles simulated together through a whole law. Every tile ends with a tail of a few
+// particles running alone in one vector and paying the whole step's fixed cost (a dozen passes),
+// so fewer, larger tiles are faster, as long as their arrays (about 250 bytes per particle, 256 kB
+// here) stay in the core's L2 cache. Measured on unicycle-winding at 10^4 particles with AVX2:
+// 128 took 80.6 s, 1024 75.3 s, 4096 80.0 s and one tile 82.8 s.
+constexpr std::size_t kTileParticles = 1024;
 
 #define TRADEOFF_DECLARE_LAW_KERNEL(ns)                                                              \
   namespace ns {                                                                                     \

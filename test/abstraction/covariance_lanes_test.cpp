@@ -11,6 +11,7 @@
 #include <random>
 
 #include "abstraction/kalman_filter.h"
+#include "abstraction/law_kernel.h"
 #include "abstraction/scenario_loader.h"
 #include "abstraction/simulation_setup.h"
 #include "scenario_fixtures.h"
@@ -305,12 +306,13 @@ TEST(CovarianceLanes, TriggerIsStrictInBothConditions) {
 }
 
 // A lane's arithmetic is its own: n particles in one call give, bit for bit, what each particle
-// gives alone (lane compaction, padding, vector width and, above 512 particles, the tiles do not
+// gives alone (lane compaction, padding, vector width and, above kTileParticles, the tiles do not
 // matter), and the belief's shared state (sensor clock, step counter) ends where the longest
 // single run ends.
 TEST(CovarianceLanes, KernelGivesEachParticleWhatItGetsAlone) {
   const Scenario sc = load_scenario_text(scenario_yaml(), "fixture.yaml");
   const SimulationSetup setup(sc);
+  static_assert(3 * kTileParticles < 5000, "the second case must span several tiles");
   for (const std::size_t n : {std::size_t{41}, std::size_t{5000}}) {
     SCOPED_TRACE(n);
     const std::size_t stride = n > 100 ? 37 : 1;
