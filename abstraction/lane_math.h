@@ -24,7 +24,7 @@ namespace {
 
 // cos and sin of double-precision angles (the headings), computed in single precision: 16 lanes
 // per AVX-512 vector instead of 8, and 3.5 float ulps (about 2e-7) is far below any effect the
-// heading's noise has; n is a multiple of 16.
+// heading's noise has; n is a multiple of the lane block (16 floats on AVX-512, 8 on AVX2).
 inline void sincos_lanes_single(std::size_t n, const double* __restrict x, double* __restrict c,
                                 double* __restrict s) {
 #if defined(__AVX512F__)
