@@ -9,11 +9,17 @@
 // Everything here but run_law_tile has internal linkage, and every inline function it uses must
 // be inlined: an out-of-line copy would be shared with files built for a lesser instruction set
 // (the test kernel_objects_share_no_code checks it).
+
+// The AVX2 build (not the AVX-512 one) draws Philox differently; see philox_lanes.
+#if defined(__AVX2__) && !defined(__AVX512F__)
+#define TRADEOFF_KERNEL_PHILOX_128 1
+#endif
+
 // Philox's 32x32 -> 64-bit multiply as Random123 lets a platform supply it: the high half from
 // this function and the low half as a plain 32-bit product. Same values as the library's default
 // (one 64-bit product split in two), but on AVX2 GCC vectorizes it without the widening shuffles.
 // Must precede every include that reaches Random123/philox.h.
-#if defined(__AVX2__) && !defined(__AVX512F__)
+#if defined(TRADEOFF_KERNEL_PHILOX_128)
 #include <cstdint>
 static inline std::uint32_t tradeoff_philox_mulhi32(std::uint32_t a, std::uint32_t b) {
   return static_cast<std::uint32_t>((static_cast<std::uint64_t>(a) * b) >> 32);
@@ -158,7 +164,7 @@ void box_muller_lanes(Lanes& L, const std::uint32_t* __restrict a, const std::ui
 // which made this loop about 1.5 times slower. The C function, not RandomStream::Philox: it has
 // internal linkage, so this file's build of it is never shared (see the top).
 // noinline: inlined into its caller it would take the caller's vector width.
-#if defined(__AVX2__) && !defined(__AVX512F__)
+#if defined(TRADEOFF_KERNEL_PHILOX_128)
 __attribute__((noinline, target("prefer-vector-width=128")))
 #endif
 void philox_lanes(std::size_t n, const RandomStream& stream, std::uint32_t step, std::uint32_t offset,
