@@ -85,4 +85,12 @@ bool is_self_intersecting(const Polygon& poly) {
   return false;
 }
 
+bool segment_meets_polygon(const Polygon& poly, const Point2& a, const Point2& b) {
+  const std::size_t n = poly.size();
+  for (std::size_t k = 0; k < n; ++k)
+    if (segments_intersect(a, b, poly[k], poly[(k + 1) % n])) return true;
+  // No edge crossed: the segment lies wholly inside or wholly outside.
+  return point_in_polygon(poly, a.x_m, a.y_m);
+}
+
 }  // namespace tradeoff

@@ -24,4 +24,7 @@ double doubled_area(const Polygon& poly);
 // True if two non-adjacent edges intersect or touch.
 bool is_self_intersecting(const Polygon& poly);
 
+// True if the segment from a to b meets the polygon: crosses or touches an edge, or lies inside.
+bool segment_meets_polygon(const Polygon& poly, const Point2& a, const Point2& b);
+
 }  // namespace tradeoff

@@ -48,7 +48,9 @@ NominalChain compute_nominal_chain(const Scenario& sc, const RobotDynamics& dyn,
     const Point2 w = sc.waypoints[static_cast<std::size_t>(i - 1)];
     NominalLaw law;
     int reach_step = -1, trigger_step = -1;
-    const std::string law_name = "law " + std::to_string(i) + " (toward trajectory.waypoints[" + std::to_string(i - 1) + "])";
+    // Waypoint i is x~_i, the YAML list's entry i - 1 (docs/scenario-format.md, "Waypoint numbers").
+    const std::string law_name = "law " + std::to_string(i) + " (toward waypoint " + std::to_string(i) +
+                                 ", trajectory.waypoints[" + std::to_string(i - 1) + "])";
     for (int t = 0; t < 4 * timeout_steps && (reach_step < 0 || trigger_step < 0); ++t) {
       covariance_predict(P, dyn.transition_jacobian(x.data()), Qd);
       dyn.control(x.data(), w.x_m, w.y_m, u);
@@ -87,15 +89,15 @@ NominalChain compute_nominal_chain(const Scenario& sc, const RobotDynamics& dyn,
         }
       }
     }
-    const std::string field = "waypoints[" + std::to_string(i - 1) + "]";
+    const std::string field = "trajectory.waypoints[" + std::to_string(i - 1) + "]";
     if (reach_step < 0)
       throw InputError(sc.source_path, 0, field,
-                       "the noise-free closed loop of law " + std::to_string(i) +
-                           " never enters the reach disc (controller.reach_radius_m) around this "
-                           "waypoint; expected a reachable waypoint");
+                       "waypoint " + std::to_string(i) + ": the noise-free closed loop of law " + std::to_string(i) +
+                           " never enters the reach disc (controller.reach_radius_m) around it; expected a "
+                           "reachable waypoint");
     if (trigger_step < 0)
       throw InputError(sc.source_path, 0, field,
-                       "the noise-free closed loop of law " + std::to_string(i) +
+                       "waypoint " + std::to_string(i) + ": the noise-free closed loop of law " + std::to_string(i) +
                            " does not trigger within controller.timeout_s with localization on; "
                            "expected eps_mean_m/eps_var loose enough or a longer timeout");
     law.delta_steps = reach_step;

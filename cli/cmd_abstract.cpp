@@ -9,6 +9,7 @@
 #include "abstraction/mdp_json.h"
 #include "abstraction/scenario_loader.h"
 #include "cli/command.h"
+#include "cli/console.h"
 #include "cli/options.h"
 #include "cli/pipeline.h"
 #include "common/input_error.h"
@@ -45,12 +46,15 @@ int run_abstract(const std::vector<std::string>& args) {
   BuildStats stats;
   const TriangularMdp mdp = abstract_scenario(sc, ab, &stats);
   write_mdp_json(mdp, (std::filesystem::path(staged.path()) / "mdp.json").string());
-  write_all_exports(mdp, sc, staged.path());
+  const Console console(ab.quiet);
+  write_all_exports(mdp, sc, staged.path(), console);
   if (held.enabled)
     write_mdp_json(abstract_held_out(sc, ab, held_seed), (std::filesystem::path(staged.path()) / kHeldOutMdpFile).string());
   staged.commit();
-  print_abstraction_summary(std::cout, sc, mdp, stats);
-  if (held.enabled) std::cout << fmt::format("held-out      {} (seed {})\n", kHeldOutMdpFile, held_seed);
+  print_abstraction_summary(console.out(), sc, mdp, stats);
+  if (held.enabled) console.out() << fmt::format("held-out      {} (seed {})\n", kHeldOutMdpFile, held_seed);
+  for (const std::string& w : abstraction_warnings(sc, ab, mdp)) console.warning(w);
+  console.result() << "wrote " << (std::filesystem::path(out_dir) / "mdp.json").string() << "\n";
   return kOk;
 }
 

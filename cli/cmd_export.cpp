@@ -11,6 +11,7 @@
 #include "abstraction/mdp_json.h"
 #include "abstraction/scenario_loader.h"
 #include "cli/command.h"
+#include "cli/console.h"
 #include "cli/options.h"
 #include "cli/pipeline.h"
 #include "common/input_error.h"
@@ -63,6 +64,7 @@ int run_export(const std::vector<std::string>& args) {
   bool duration = exporters::has_duration_objective(objective_names);
   std::error_code ec;
   std::optional<StagedDirectory> staged;  // OUT2, locked, written whole (docs/reliability.md)
+  std::vector<std::string> warnings;
   if (ends_with(input, ".yaml") || ends_with(input, ".yml")) {
     const Scenario sc = load_scenario(input);
     check_abstraction_memory(sc, ab);
@@ -71,6 +73,7 @@ int run_export(const std::vector<std::string>& args) {
     write_scenario_stamp(staged->path(), sc);
     BuildStats stats;
     mdp = abstract_scenario(sc, ab, &stats);
+    warnings = abstraction_warnings(sc, ab, mdp);
     if (!vm.count("objectives")) duration = exporters::scenario_has_duration_objective(sc);
   } else if (ends_with(input, ".tra")) {
     staged.emplace(out_dir);
@@ -92,8 +95,10 @@ int run_export(const std::vector<std::string>& args) {
   options.dot.force = ab.force;
   const exporters::ExportResult r = exporters::export_all(mdp, staged->path(), selected, options);
   staged->commit();
-  for (const std::string& f : r.files) std::cout << "wrote " << staged->final_path_of(f) << "\n";
-  for (const std::string& n : r.notes) std::cout << "note: " << n << "\n";
+  const Console console(ab.quiet);
+  for (const std::string& w : warnings) console.warning(w);
+  for (const std::string& f : r.files) console.result() << "wrote " << staged->final_path_of(f) << "\n";
+  for (const std::string& n : r.notes) console.note(n);
   return kOk;
 }
 

@@ -11,6 +11,7 @@
 #include "abstraction/mdp_json.h"
 #include "abstraction/scenario_loader.h"
 #include "cli/command.h"
+#include "cli/console.h"
 #include "cli/options.h"
 #include "cli/pipeline.h"
 #include "common/atomic_file.h"
@@ -78,6 +79,7 @@ int run_pareto(const std::vector<std::string>& args) {
   if (!(tolerance > 0.0 && tolerance < 1e-2))
     throw InputError("command line", 0, "--tolerance", "expected a value in (0, 0.01)");
 
+  const Console console(ab.quiet);
   std::optional<Scenario> scenario;
   if (!scenario_path.empty()) scenario = load_scenario(scenario_path);
   TriangularMdp mdp;
@@ -106,7 +108,8 @@ int run_pareto(const std::vector<std::string>& args) {
     BuildStats stats;
     mdp = abstract_scenario(*scenario, ab, &stats);
     write_mdp_json(mdp, (fs::path(staged->path()) / "mdp.json").string());
-    print_abstraction_summary(std::cout, *scenario, mdp, stats);
+    print_abstraction_summary(console.out(), *scenario, mdp, stats);
+    for (const std::string& w : abstraction_warnings(*scenario, ab, mdp)) console.warning(w);
   } else if (has_extension(input, {".tra", ".json"})) {
     // A model file: the results go beside it unless -o says otherwise.
     if (out_dir.empty()) out_dir = fs::path(input).parent_path().string();
@@ -147,7 +150,7 @@ int run_pareto(const std::vector<std::string>& args) {
   if (solver == "prism-games") {
     PrismParetoResult games = prism_games_pareto(mdp, objectives, prism, out_dir, 0.0);
     sort_vertices(games);
-    std::cout << prism_pareto_table(games);
+    console.out() << prism_pareto_table(games);
     AtomicFile csv((staging / "pareto.csv").string());
     write_prism_pareto_csv(games, csv.stream());
     AtomicFile json((staging / "pareto.json").string());
@@ -155,7 +158,7 @@ int run_pareto(const std::vector<std::string>& args) {
     csv.commit();
     json.commit();
     staged->commit();
-    std::cout << "wrote " << (fs::path(out_dir) / "pareto.csv").string() << " and pareto.json (log: "
+    console.result() << "wrote " << (fs::path(out_dir) / "pareto.csv").string() << " and pareto.json (log: "
               << games.log_path << ")\n";
     return kOk;
   }
@@ -165,8 +168,8 @@ int run_pareto(const std::vector<std::string>& args) {
   options.threads = resolve_threads(ab.threads);
   ParetoReport report = make_pareto_report(mdp, compute_pareto_front(mdp, objectives, options));
 
-  std::cout << pareto_table(report, min_p_targ);
-  std::cout << fmt::format("solved in {:.3f} s: {} weight queries, {} hull rounds, {} states\n",
+  console.out() << pareto_table(report, min_p_targ);
+  console.out() << fmt::format("solved in {:.3f} s: {} weight queries, {} hull rounds, {} states\n",
                            report.front.stats.time_s, report.front.stats.oracle_calls,
                            report.front.stats.hull_rounds, mdp.state_count());
   {
@@ -178,7 +181,7 @@ int run_pareto(const std::vector<std::string>& args) {
     json.commit();
   }
   staged->commit();
-  std::cout << "wrote " << (fs::path(out_dir) / "pareto.csv").string() << " and "
+  console.result() << "wrote " << (fs::path(out_dir) / "pareto.csv").string() << " and "
             << (fs::path(out_dir) / "pareto.json").string() << "\n";
   return kOk;
 }

@@ -16,6 +16,7 @@
 #include "abstraction/scenario_loader.h"
 #include "abstraction/simulation_setup.h"
 #include "cli/command.h"
+#include "cli/console.h"
 #include "cli/options.h"
 #include "cli/pipeline.h"
 #include "common/atomic_file.h"
@@ -95,6 +96,7 @@ int run_run(const std::vector<std::string>& args) {
     throw InputError("command line", 0, "--tradeoff-p-targ", "expected a probability in [0, 1]");
 
   const auto start = std::chrono::steady_clock::now();
+  const Console console(ab.quiet);
   const Scenario sc = load_scenario(scenario_path);
   check_abstraction_memory(sc, ab);
   const std::uint64_t held_seed = held.enabled ? held_out_seed(held, ab.seed_set ? ab.seed : sc.seed) : 0;
@@ -118,7 +120,10 @@ int run_run(const std::vector<std::string>& args) {
   BuildStats stats;
   const TriangularMdp mdp = abstract_scenario(sc, ab, &stats);
   write_mdp_json(mdp, (out / "mdp.json").string());
-  write_all_exports(mdp, sc, out.string(), /*robust=*/false);  // written below, with the schedules
+  write_all_exports(mdp, sc, out.string(), console, /*robust=*/false);  // written below, with the schedules
+  // Said now, before the long validation, and again in report.md.
+  std::vector<std::string> warnings = abstraction_warnings(sc, ab, mdp);
+  for (const std::string& w : warnings) console.warning(w);
   std::optional<TriangularMdp> held_mdp;
   if (held.enabled) {
     held_mdp = abstract_held_out(sc, ab, held_seed);
@@ -172,6 +177,10 @@ int run_run(const std::vector<std::string>& args) {
   }
   write_validation_outputs(results, sc, out.string());
   const double t_validate = seconds_since(t2);
+  for (const std::string& w : validation_warnings(sc, results)) {
+    console.warning(w);
+    warnings.push_back(w);
+  }
 
   // 4. Figures and the report.
   FigureSet figures;
@@ -186,6 +195,7 @@ int run_run(const std::vector<std::string>& args) {
   in.mdp = &mdp;
   in.design = &design;
   in.validation = &results;
+  in.warnings = warnings;
   for (const std::string& f : figures.files)
     if (f.size() > 4 && f.substr(f.size() - 4) == ".svg") in.figures.push_back(f);
   write_file_atomically((out / "report.md").string(), run_report_markdown(in));
@@ -193,7 +203,7 @@ int run_run(const std::vector<std::string>& args) {
 
   // Summary.
   const ParetoReport& rep = design.report;
-  std::cout << fmt::format("{}: {} states, {} particles; {} Pareto vertices; sigma_on {}, sigma_off {}\n", sc.name,
+  console.out() << fmt::format("{}: {} states, {} particles; {} Pareto vertices; sigma_on {}, sigma_off {}\n", sc.name,
                            mdp.state_count(), mdp.particles(), rep.front.vertices.size(),
                            rep.sigma_on->vertex >= 0 ? "a vertex" : (rep.sigma_on->pareto_optimal ? "Pareto optimal" : "dominated"),
                            rep.sigma_off->vertex >= 0 ? "a vertex" : (rep.sigma_off->pareto_optimal ? "Pareto optimal" : "dominated"));
@@ -202,18 +212,18 @@ int run_run(const std::vector<std::string>& args) {
     auto pm = [&](Objective o) {
       return format_objective(o, r.predicted.get(o)) + "+-" + format_standard_error(o, r.predicted_se.get(o));
     };
-    std::cout << fmt::format("  {:<10} P_targ {} (sim {})  P_coll {} (sim {})  E_energy {} J (sim {}){}\n", r.name,
+    console.out() << fmt::format("  {:<10} P_targ {} (sim {})  P_coll {} (sim {})  E_energy {} J (sim {}){}\n", r.name,
                              pm(Objective::p_targ), format_objective(Objective::p_targ, r.p_targ.estimate),
                              pm(Objective::p_coll), format_objective(Objective::p_coll, r.p_coll.estimate),
                              pm(Objective::e_energy),
                              format_objective(Objective::e_energy, r.energy_j.estimate),
                              bad.empty() ? "" : fmt::format("  [{} inconsistent]", bad.size()));
   }
-  for (const std::string& note : figures.notes) std::cerr << "note: " << note << "\n";
-  std::cout << verdict_line(results) << "\n";
-  std::cout << fmt::format("time: abstraction {:.2f} s, front + schedules {:.2f} s, validation {:.2f} s, total {:.2f} s\n",
+  for (const std::string& note : figures.notes) console.note(note);
+  console.result() << verdict_line(results) << "\n";
+  console.out() << fmt::format("time: abstraction {:.2f} s, front + schedules {:.2f} s, validation {:.2f} s, total {:.2f} s\n",
                            t_abstract, t_solve, t_validate, seconds_since(start));
-  std::cout << "wrote " << (fs::path(out_dir) / "report.md").string() << "\n";
+  console.result() << "wrote " << (fs::path(out_dir) / "report.md").string() << "\n";
   return kOk;
 }
 

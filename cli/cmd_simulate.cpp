@@ -1,16 +1,19 @@
-// `tradeoff simulate OUT --schedule FILE [--schedule FILE ...] [--runs R] [--seed S]`: the
-// closed-loop Monte-Carlo validation of schedules (schedule.csv files) on the continuous system
-// of OUT's scenario, beside the values the MDP (OUT/mdp.json) predicts. Writes
-// OUT/validation.json, OUT/validation.csv and OUT/trajectories/<name>.dat (staged, moved in
-// together); prints the table.
+// `tradeoff simulate OUT --schedule FILE [--schedule FILE ...] [--runs R] [--seed S] [-o DIR]`:
+// the closed-loop Monte-Carlo validation of schedules (schedule.csv files) on the continuous
+// system of OUT's scenario, beside the values the MDP (OUT/mdp.json) predicts. Writes
+// DIR/validation.json, DIR/validation.csv and DIR/trajectories/<name>.dat (staged, moved in
+// together); DIR is OUT, or OUT/simulate where OUT holds `run`'s report, whose validation it
+// shows and which simulate leaves as it was. Prints the table.
 #include <filesystem>
 #include <fmt/format.h>
 #include <iostream>
+#include <optional>
 
 #include "abstraction/mdp_json.h"
 #include "abstraction/scenario_loader.h"
 #include "abstraction/simulation_setup.h"
 #include "cli/command.h"
+#include "cli/console.h"
 #include "cli/options.h"
 #include "cli/pipeline.h"
 #include "common/input_error.h"
@@ -29,7 +32,7 @@ namespace fs = std::filesystem;
 
 int run_simulate(const std::vector<std::string>& args) {
   po::options_description opts("options");
-  std::string out_dir, scenario_path;
+  std::string out_dir, scenario_path, dest_dir;
   std::vector<std::string> schedule_files;
   std::uint64_t runs = 10000, seed = 0;
   unsigned threads = 0;
@@ -38,6 +41,9 @@ int run_simulate(const std::vector<std::string>& args) {
   opts.add_options()
       ("out", po::value(&out_dir)->required(), "output directory OUT holding mdp.json")
       ("schedule", po::value(&schedule_files)->required(), "schedule.csv to validate (repeatable)")
+      ("output,o", po::value(&dest_dir),
+       "directory for validation.json, validation.csv and trajectories/ (default: OUT, or OUT/simulate when OUT "
+       "holds run's report.md, so that run's validation stays as the report shows it)")
       ("runs,R", po::value(&runs)->default_value(10000), "closed-loop runs per schedule")
       ("seed", po::value(&seed), "random seed (default: the scenario's)")
       ("scenario", po::value(&scenario_path), "scenario YAML (default: OUT/scenario.yaml)")
@@ -46,7 +52,7 @@ int run_simulate(const std::vector<std::string>& args) {
        "refuse to allocate more than this many MiB (0 = half of physical memory)")
       ("held-out", po::bool_switch(&held_out),
        "also evaluate the schedules on OUT/mdp-held-out.json (from `run` / `abstract --held-out`)")
-      ("quiet,q", po::bool_switch(&quiet), "no progress display on stderr");
+      ("quiet,q", po::bool_switch(&quiet), "only warnings, errors, the verdict and what was written (docs/outputs.md)");
   po::positional_options_description pos;
   pos.add("out", 1);
   po::variables_map vm;
@@ -60,8 +66,16 @@ int run_simulate(const std::vector<std::string>& args) {
     throw InputError(scenario_path, 0, "", "scenario not found (give --scenario FILE)");
   const fs::path json = fs::path(out_dir) / "mdp.json";
   if (!fs::exists(json, ec)) throw InputError(json.string(), 0, "", "not found (run `tradeoff abstract` first)");
-  // OUT is locked, read and its new files staged, then moved in together (docs/reliability.md).
-  StagedDirectory staged(out_dir);
+  const Console console(quiet);
+  // run's validation.json and trajectories are what its report.md shows; a later simulation goes
+  // beside them, not over them, unless -o says otherwise.
+  const bool beside_run = dest_dir.empty() && fs::exists(fs::path(out_dir) / "report.md", ec);
+  if (dest_dir.empty()) dest_dir = beside_run ? (fs::path(out_dir) / "simulate").string() : out_dir;
+  // OUT is locked while it is read, DIR (if another) while its new files are staged, then moved in
+  // together (docs/reliability.md).
+  std::optional<StagedDirectory> out_lock;
+  if (!fs::exists(dest_dir, ec) || !fs::equivalent(dest_dir, out_dir, ec)) out_lock.emplace(out_dir);
+  StagedDirectory staged(dest_dir);
   const Scenario sc = load_scenario(scenario_path);
   const TriangularMdp mdp = read_mdp_json(json.string(), memory_cap);
   if (!mdp.provenance().scenario_hash.empty() && mdp.provenance().scenario_hash != sc.source_hash)
@@ -107,9 +121,13 @@ int run_simulate(const std::vector<std::string>& args) {
   }
   write_validation_outputs(results, sc, staged.path());
   staged.commit();
-  std::cout << validation_table(results);
-  std::cout << verdict_line(results) << "\n";
-  std::cout << fmt::format("wrote {}\n", (fs::path(out_dir) / "validation.json").string());
+  console.out() << validation_table(results);
+  for (const std::string& w : validation_warnings(sc, results)) console.warning(w);
+  console.result() << verdict_line(results) << "\n";
+  console.result() << fmt::format("wrote {}\n", (fs::path(dest_dir) / "validation.json").string());
+  if (beside_run)
+    console.note(fmt::format("{} is run's validation, which report.md shows, and stays as it was; -o {} writes over it",
+                             (fs::path(out_dir) / "validation.json").string(), out_dir));
   return kOk;
 }
 

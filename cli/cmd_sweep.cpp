@@ -64,7 +64,7 @@ int run_one_design(const std::string& out_dir, const std::string& id, bool by_in
   }
   const fs::path dir(design_dir(out_dir, *d));
   if (!force && design_finished(out_dir, *d)) {
-    std::cout << "design " << d->id << ": already finished (its result matches the plan); --force runs it again\n";
+    if (!quiet) std::cout << "design " << d->id << ": already finished (its result matches the plan); --force runs it again\n";
     return kOk;
   }
   const auto start = std::chrono::steady_clock::now();
@@ -86,7 +86,7 @@ int run_one_design(const std::string& out_dir, const std::string& id, bool by_in
   DesignResult r = evaluate_design(dir.string(), *d, plan, memory_cap);
   r.wall_s = seconds_since(start);
   write_design_result(r, dir.string());
-  std::cout << "design " << d->id << ": finished in " << fmt::format("{:.1f}", r.wall_s) << " s\n";
+  if (!quiet) std::cout << "design " << d->id << ": finished in " << fmt::format("{:.1f}", r.wall_s) << " s\n";
   return kOk;
 }
 
@@ -202,7 +202,7 @@ int run_sweep(const std::vector<std::string>& args) {
       ("no-figures", po::bool_switch(&no_figures), "no gnuplot figures (the sweep's and each design's)")
       ("max-memory", po::value(&max_memory_mb)->default_value(0),
        "each design's memory cap in MiB, passed to its run (0 = half of physical memory)")
-      ("quiet,q", po::bool_switch(&quiet), "no progress display on stderr");
+      ("quiet,q", po::bool_switch(&quiet), "only warnings, errors, the summary and what was written (docs/outputs.md)");
   po::positional_options_description pos;
   pos.add("input", 1);
   po::variables_map vm;

@@ -11,7 +11,9 @@
 #include "common/atomic_file.h"
 #include "common/input_error.h"
 #include "common/progress.h"
+#include "abstraction/geometry.h"
 #include "exporters/export_all.h"
+#include "solver/certain_collision.h"
 
 namespace tradeoff::cli {
 
@@ -28,7 +30,7 @@ void add_abstraction_options(po::options_description& opts, AbstractionOptions& 
       ("window-epsilon", po::value(&ab.window_epsilon),
        "with --window auto: stop a diagonal once its off-belief keeps less than this fraction (default 1e-3)")
       ("force", po::bool_switch(&ab.force), "reuse an output directory made from another scenario")
-      ("quiet,q", po::bool_switch(&ab.quiet), "no progress display on stderr");
+      ("quiet,q", po::bool_switch(&ab.quiet), "only warnings, errors, the verdict and what was written (docs/outputs.md)");
 }
 
 void write_scenario_stamp(const std::string& dir, const Scenario& sc) {
@@ -126,13 +128,14 @@ TriangularMdp read_held_out_mdp(const std::string& out_dir, const TriangularMdp&
   return held;
 }
 
-void write_all_exports(const TriangularMdp& mdp, const Scenario& sc, const std::string& out_dir, bool robust) {
+void write_all_exports(const TriangularMdp& mdp, const Scenario& sc, const std::string& out_dir, const Console& console,
+                       bool robust) {
   exporters::ExportOptions options;
   options.properties.duration_objective = exporters::scenario_has_duration_objective(sc);
   exporters::ExportFormats formats = exporters::ExportFormats::all();
   formats.robust = robust;
   const auto result = exporters::export_all(mdp, out_dir, formats, options);
-  for (const std::string& note : result.notes) std::cerr << "note: " << note << "\n";
+  for (const std::string& note : result.notes) console.note(note);
 }
 
 exporters::FixedSchedule fixed_schedule(const TriangularMdp& mdp, const std::string& name, const Policy& policy) {
@@ -162,7 +165,7 @@ void print_abstraction_summary(std::ostream& out, const Scenario& sc, const Tria
   out << fmt::format("speed         {:.1f} million particle-steps/s ({} steps)\n",
                      stats.particle_steps_per_s() / 1e6, stats.particle_steps);
   if (mdp.provenance().timeouts > 0)
-    out << fmt::format("warning       {} particles hit controller.timeout_s in an on-law\n",
+    out << fmt::format("timeouts      {} on-law particles hit controller.timeout_s (see the warning)\n",
                        mdp.provenance().timeouts);
 }
 
@@ -170,4 +173,73 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
+namespace {
+
+// The first obstacle the straight segment between x~_i and x~_{i+1} meets, or "" (x~_0 is the
+// initial position). Only a hint: the robot follows its control law, not the straight line.
+std::string obstacle_between(const Scenario& sc, int i) {
+  const Point2 a = i == 0 ? Point2{sc.initial_state[0], sc.initial_state[1]} : sc.waypoints[static_cast<std::size_t>(i - 1)];
+  const Point2 b = sc.waypoints[static_cast<std::size_t>(i)];
+  for (std::size_t k = 0; k < sc.workspace.obstacles.size(); ++k)
+    if (segment_meets_polygon(sc.workspace.obstacles[k], a, b)) return sc.workspace.obstacle_names[k];
+  return "";
+}
+
+}  // namespace
+
+std::vector<std::string> abstraction_warnings(const Scenario& sc, const AbstractionOptions& ab,
+                                              const TriangularMdp& mdp) {
+  std::vector<std::string> warnings;
+  if (const std::uint64_t t = mdp.provenance().timeouts; t > 0) {
+    // Each on and sbo choice runs all N particles through an on-law until its trigger.
+    std::uint64_t on_runs = 0;
+    for (const MdpState& st : mdp.states())
+      for (const Choice& c : st.choices)
+        if (st.reached > 0 && (c.action == Action::on || c.action == Action::sbo)) on_runs += mdp.particles();
+    warnings.push_back(fmt::format(
+        "{} of the {} particles the abstraction ran through an on-law ({:.1f}%) did not trigger "
+        "(controller.eps_mean_m {}, eps_var {}) and ended the law unconverged at controller.timeout_s ({} s), so "
+        "those on-laws' durations and energies are the timeout's, not the trigger's: loosen eps_mean_m / eps_var so "
+        "that the filter can converge",
+        t, on_runs, on_runs > 0 ? 100.0 * static_cast<double>(t) / static_cast<double>(on_runs) : 0.0,
+        sc.controller.eps_mean_m, sc.controller.eps_var, sc.controller.timeout_s));
+  }
+  BuildOptions build;
+  if (!ab.window.empty()) build.window = parse_window(ab.window);
+  if (!ab.window_epsilon.empty()) build.window_epsilon = std::stod(ab.window_epsilon);  // checked when built
+  const AbstractionWindow w = resolve_window(sc, build);
+  const double particles = static_cast<double>(mdp.particles());
+  if (w.mode == AbstractionWindow::Mode::automatic && w.epsilon * particles <= 1.0)
+    warnings.push_back(fmt::format(
+        "window auto prunes nothing at {} particles: epsilon {:g} of them is {:.3g} particle(s), so a diagonal would "
+        "stop only once none of its particles survive, and the whole triangle was built; give epsilon above 1/N = "
+        "{:.3g} (abstraction.window_epsilon or --window-epsilon), a fixed window K, or more particles",
+        mdp.particles(), w.epsilon, w.epsilon * particles, 1.0 / particles));
+  if (const auto cc = certain_collision(mdp)) {
+    const int i = cc->last_decision_point_reached;
+    if (i < mdp.waypoints()) {
+      const std::string wall = obstacle_between(sc, i);
+      warnings.push_back(fmt::format(
+          "every schedule collides with probability 1: no particle gets past waypoint {} ({}), and all collide on the "
+          "way to waypoint {} (trajectory.waypoints[{}]){}; waypoints must be joined by free space, not only lie in it",
+          i, i == 0 ? "the initial state" : fmt::format("trajectory.waypoints[{}]", i - 1), i + 1, i,
+          wall.empty() ? "" : fmt::format(": the straight line between them crosses obstacle '{}'", wall)));
+    } else {
+      warnings.push_back("every schedule collides with probability 1");
+    }
+  }
+  return warnings;
+}
+
+std::vector<std::string> validation_warnings(const Scenario& sc, const std::vector<ValidationResult>& results) {
+  std::vector<std::string> warnings;
+  for (const ValidationResult& r : results)
+    if (r.timeouts > 0)
+      warnings.push_back(fmt::format("schedule {}: {} on-laws of its {} closed-loop runs ended at controller.timeout_s "
+                                     "({} s) without triggering",
+                                     r.name, r.timeouts, r.runs, sc.controller.timeout_s));
+  return warnings;
+}
+
 }  // namespace tradeoff::cli
+

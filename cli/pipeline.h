@@ -6,13 +6,16 @@
 #include <chrono>
 #include <iosfwd>
 #include <string>
+#include <vector>
 
 #include "abstraction/mdp_builder.h"
 #include "abstraction/scenario.h"
 #include "abstraction/triangular_mdp.h"
+#include "cli/console.h"
 #include "cli/options.h"
 #include "exporters/robust_model_writer.h"
 #include "solver/policy.h"
+#include "validation/monte_carlo.h"
 
 namespace tradeoff::cli {
 
@@ -47,7 +50,8 @@ void check_abstraction_memory(const Scenario& sc, const AbstractionOptions& ab);
 
 // Every model format of exporters/ into OUT (model.prism, model.props, games, explicit, dot and,
 // unless `robust` is false, the interval MDP; `run` writes that one itself, with its schedules).
-void write_all_exports(const TriangularMdp& mdp, const Scenario& sc, const std::string& out_dir, bool robust = true);
+void write_all_exports(const TriangularMdp& mdp, const Scenario& sc, const std::string& out_dir, const Console& console,
+                       bool robust = true);
 
 // A schedule as the robust model writer takes it (its probabilities per state and choice).
 exporters::FixedSchedule fixed_schedule(const TriangularMdp& mdp, const std::string& name, const Policy& policy);
@@ -74,5 +78,14 @@ double seconds_since(std::chrono::steady_clock::time_point t);
 
 void print_abstraction_summary(std::ostream& out, const Scenario& sc, const TriangularMdp& mdp,
                                const BuildStats& stats);
+
+// What may make an abstraction other than what was asked, one line each (docs/outputs.md, "On the
+// terminal"): on-law particles that hit controller.timeout_s, an automatic window that cannot
+// prune at this particle count, a route on which every schedule collides. Commands print them as
+// warnings (also under --quiet), and `run` repeats them in report.md.
+std::vector<std::string> abstraction_warnings(const Scenario& sc, const AbstractionOptions& ab,
+                                              const TriangularMdp& mdp);
+// The same for closed-loop runs whose on-law hit controller.timeout_s.
+std::vector<std::string> validation_warnings(const Scenario& sc, const std::vector<ValidationResult>& results);
 
 }  // namespace tradeoff::cli

@@ -108,6 +108,8 @@ std::string run_report_markdown(const RunReportInput& in) {
   std::string s;
   const std::string name = one_line_text(sc.name);
   s += fmt::format("# Trade-off analysis: {}\n\n", name);
+  // The warnings the command printed, where a reader of the report cannot miss them.
+  for (const std::string& w : in.warnings) s += "> **Warning:** " + markdown_text(w) + "\n\n";
   s += fmt::format("- scenario `{}` (model {}, hash {}), {} waypoints\n", name, robot_model_name(sc.model),
                    sc.source_hash, sc.waypoint_count());
   // The linear model's covariance is the same either way, so the setting is named only where it acts.

@@ -120,5 +120,18 @@ TEST(CollisionMap, TouchingIsNotACollision) {
   EXPECT_TRUE(disc.collides(0.499999, 5.0));
 }
 
+// A wall between two free points: the segment crossing it meets it, one passing beside it or
+// ending short of it does not, and a segment wholly inside meets it without crossing an edge.
+TEST(Geometry, SegmentMeetsPolygonWhereItCrossesOrLiesInside) {
+  const Polygon wall{{4, 0}, {5, 0}, {5, 6}, {4, 6}};
+  EXPECT_TRUE(segment_meets_polygon(wall, {1, 3}, {8, 3}));    // straight through
+  EXPECT_TRUE(segment_meets_polygon(wall, {1, 1}, {8, 7}));    // diagonally through
+  EXPECT_FALSE(segment_meets_polygon(wall, {1, 7}, {8, 7}));   // above its top (y = 6)
+  EXPECT_FALSE(segment_meets_polygon(wall, {1, 3}, {3.9, 3}));  // ends short of it
+  EXPECT_TRUE(segment_meets_polygon(wall, {4.2, 1}, {4.8, 5}));  // wholly inside
+  EXPECT_TRUE(segment_meets_polygon(wall, {1, 6}, {8, 6}));    // along its top edge: touching meets
+}
+
 }  // namespace
 }  // namespace tradeoff
+

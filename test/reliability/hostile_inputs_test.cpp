@@ -42,7 +42,7 @@ TEST(HostileScenario, HugeProcessNoiseStopsTheChainNamingTheLawAndTheField) {
     const std::string message = error_of(sigma_w);
     EXPECT_NE(message.find("noisy.yaml"), std::string::npos) << message;
     EXPECT_NE(message.find("field 'process_noise.sigma_w'"), std::string::npos) << message;
-    EXPECT_NE(message.find("law 1 (toward trajectory.waypoints[0])"), std::string::npos) << message;
+    EXPECT_NE(message.find("law 1 (toward waypoint 1, trajectory.waypoints[0])"), std::string::npos) << message;
     EXPECT_NE(message.find("expected a smaller process_noise.sigma_w"), std::string::npos) << message;
   }
   // Before the check the Riccati iteration ran 200000 rounds per call here: minutes.
