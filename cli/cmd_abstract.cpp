@@ -43,6 +43,8 @@ int run_abstract(const std::vector<std::string>& args) {
   StagedDirectory staged(out_dir);
   check_output_reuse(out_dir, sc, ab.force);
   write_scenario_stamp(staged.path(), sc);
+  write_scenario_copy(staged.path(), scenario_path);
+  staged.replace_output_set(mdp_derived_outputs());
   BuildStats stats;
   const TriangularMdp mdp = abstract_scenario(sc, ab, &stats);
   write_mdp_json(mdp, (std::filesystem::path(staged.path()) / "mdp.json").string());

@@ -71,6 +71,8 @@ int run_export(const std::vector<std::string>& args) {
     staged.emplace(out_dir);
     check_output_reuse(out_dir, sc, ab.force);
     write_scenario_stamp(staged->path(), sc);
+    write_scenario_copy(staged->path(), input);
+    staged->replace_output_set(mdp_derived_outputs());
     BuildStats stats;
     mdp = abstract_scenario(sc, ab, &stats);
     warnings = abstraction_warnings(sc, ab, mdp);

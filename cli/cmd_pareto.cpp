@@ -105,6 +105,8 @@ int run_pareto(const std::vector<std::string>& args) {
     staged.emplace(out_dir);
     check_output_reuse(out_dir, *scenario, ab.force);
     write_scenario_stamp(staged->path(), *scenario);
+    write_scenario_copy(staged->path(), input);
+    staged->replace_output_set(mdp_derived_outputs());
     BuildStats stats;
     mdp = abstract_scenario(*scenario, ab, &stats);
     write_mdp_json(mdp, (fs::path(staged->path()) / "mdp.json").string());

@@ -114,7 +114,8 @@ int run_run(const std::vector<std::string>& args) {
   check_output_reuse(out_dir, sc, ab.force);
   const fs::path out(staged.path());
   write_scenario_stamp(staged.path(), sc);
-  write_file_atomically((out / "scenario.yaml").string(), read_file_bytes(scenario_path));
+  write_scenario_copy(staged.path(), scenario_path);
+  staged.replace_output_set(mdp_derived_outputs());
 
   // 1. Abstraction and every model format.
   BuildStats stats;

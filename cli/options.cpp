@@ -1,10 +1,13 @@
 #include "cli/options.h"
 
 #include <cmath>
+#include <cstdlib>
+#include <limits>
 #include <iostream>
 #include <thread>
 
 #include "common/input_error.h"
+#include "common/staged_directory.h"
 
 namespace tradeoff::cli {
 namespace {
@@ -53,25 +56,63 @@ void refuse_out_of_range(const std::string& command, const po::variables_map& vm
   if (vm.count("threads")) (void)resolve_threads(vm["threads"].as<unsigned>());
 }
 
+// --wait-lock (for as long as it takes) or --wait-lock-timeout SECONDS, else TRADEOFF_WAIT_LOCK
+// (empty or "forever", or SECONDS): how long to wait for another process's lock on an output
+// directory.
+void apply_lock_wait(const po::variables_map& vm) {
+  std::string text, field = "--wait-lock-timeout", source = "command line";
+  if (vm.count("wait-lock-timeout")) {
+    text = vm["wait-lock-timeout"].as<std::string>();
+  } else if (vm.count("wait-lock") && vm["wait-lock"].as<bool>()) {
+    text = "forever";
+  } else if (const char* env = std::getenv("TRADEOFF_WAIT_LOCK")) {
+    text = env;
+    field = "TRADEOFF_WAIT_LOCK";
+    source = "environment";
+  } else {
+    return;
+  }
+  if (text.empty() || text == "forever") {
+    set_lock_wait_seconds(std::numeric_limits<double>::infinity());
+    return;
+  }
+  char* end = nullptr;
+  const double s = std::strtod(text.c_str(), &end);
+  if (end == text.c_str() || *end != '\0' || !std::isfinite(s) || s < 0)
+    throw InputError(source, 0, field, "expected a number of seconds >= 0" +
+                                           std::string(source == "environment" ? ", or empty or \"forever\"" : "") +
+                                           "; got '" + text + "'");
+  set_lock_wait_seconds(s);
+}
+
 }  // namespace
 
 bool parse_options(const std::string& command, const std::string& usage,
                    const po::options_description& visible,
                    const po::positional_options_description& positional,
                    const std::vector<std::string>& args, po::variables_map& vm) {
+  po::options_description common("common options");
+  common.add_options()
+      ("wait-lock", po::bool_switch(),
+       "when another tradeoff process is writing the output directory, wait until it is done instead of exit 6 "
+       "(TRADEOFF_WAIT_LOCK=forever in the environment does the same)")
+      ("wait-lock-timeout", po::value<std::string>()->value_name("SECONDS"),
+       "wait so, but at most SECONDS (TRADEOFF_WAIT_LOCK=SECONDS)")
+      ("help,h", "show this help");
   po::options_description all;
   all.add(visible);
-  all.add_options()("help,h", "show this help");
+  all.add(common);
   try {
     const po::parsed_options parsed = po::command_line_parser(args).options(all).positional(positional).run();
     refuse_negative_unsigned(command, all, parsed);
     po::store(parsed, vm);
     if (vm.count("help")) {
-      std::cout << "usage: tradeoff " << command << " " << usage << "\n\n" << visible << "\n";
+      std::cout << "usage: tradeoff " << command << " " << usage << "\n\n" << visible << "\n" << common << "\n";
       return false;
     }
     po::notify(vm);
     refuse_out_of_range(command, vm);
+    apply_lock_wait(vm);
   } catch (const po::error& e) {
     throw InputError("command line", 0, command,
                      std::string(e.what()) + " (see 'tradeoff " + command + " --help')");

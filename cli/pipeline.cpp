@@ -5,10 +5,13 @@
 #include <fstream>
 #include <iostream>
 #include <ostream>
+#include <yaml-cpp/yaml.h>
 
 #include "abstraction/mdp_json.h"
 #include "abstraction/window_gap.h"
 #include "common/atomic_file.h"
+#include "common/file_bytes.h"
+#include "common/one_line_text.h"
 #include "common/input_error.h"
 #include "common/progress.h"
 #include "abstraction/geometry.h"
@@ -37,14 +40,50 @@ void write_scenario_stamp(const std::string& dir, const Scenario& sc) {
   write_file_atomically((std::filesystem::path(dir) / "scenario.hash").string(), sc.source_hash + "\n");
 }
 
+namespace {
+
+// The `name:` of the scenario copy an earlier command left in OUT (scenario.yaml), or "" if there
+// is none or it cannot be read.
+std::string previous_scenario_name(const std::string& out_dir) {
+  try {
+    const YAML::Node root = YAML::LoadFile((std::filesystem::path(out_dir) / "scenario.yaml").string());
+    if (root.IsMap() && root["name"] && root["name"].IsScalar()) return root["name"].as<std::string>();
+  } catch (const std::exception&) {
+  }
+  return "";
+}
+
+}  // namespace
+
 void check_output_reuse(const std::string& out_dir, const Scenario& sc, bool force) {
   namespace fs = std::filesystem;
   std::ifstream in(fs::path(out_dir) / "scenario.hash");
   std::string previous;
-  if (in && std::getline(in, previous) && !previous.empty() && previous != sc.source_hash && !force)
-    throw InputError(out_dir, 0, "-o",
-                     "this output directory holds results of another scenario (hash " + previous +
-                         "); expected a fresh directory, or --force to overwrite");
+  if (!in || !std::getline(in, previous) || previous.empty() || previous == sc.source_hash || force) return;
+  // The same scenario edited (its name kept) replaces its earlier results, so that a Makefile
+  // that depends on the scenario file can run the abstraction again.
+  const std::string name = previous_scenario_name(out_dir);
+  if (!name.empty() && name == sc.name) return;
+  throw InputError(out_dir, 0, "-o",
+                   "this output directory holds results of another scenario (" +
+                       (name.empty() ? std::string() : "'" + one_line_text(name) + "', ") + "hash " + previous +
+                       "); expected a fresh directory, the same scenario (edited, its name kept), or --force to "
+                       "replace them");
+}
+
+void write_scenario_copy(const std::string& dir, const std::string& scenario_path) {
+  write_file_atomically((std::filesystem::path(dir) / "scenario.yaml").string(), read_file_bytes(scenario_path));
+}
+
+const std::vector<std::string>& mdp_derived_outputs() {
+  // docs/outputs.md lists them; a command that adds an output of the MDP to OUT adds its name here.
+  static const std::vector<std::string> names = {
+      "mdp.json", "mdp-held-out.json", "model.prism", "model.props", "model-games.prism", "model-games.props",
+      "model.tra", "model.sta", "model.lab", "model-energy.trew", "model-energy_loc.trew", "model-duration.trew",
+      "model.dot", "model-robust.prism", "model-robust.props", "pareto.csv", "pareto.json", "design_points.csv",
+      "schedule.csv", "schedules", "validation.json", "validation.csv", "trajectories", "simulate", "report.md",
+      "figures", "crosscheck.txt", "prism", "fidelity"};
+  return names;
 }
 
 std::size_t memory_cap_bytes(double max_memory_mb) {

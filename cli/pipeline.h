@@ -38,10 +38,18 @@ std::size_t memory_cap_bytes(double max_memory_mb);
 void add_abstraction_options(po::options_description& opts, AbstractionOptions& ab);
 
 // An existing OUT made from a different scenario (by its hash, kept in OUT/scenario.hash) is
-// refused (InputError) unless `force`. Call it with OUT locked (a StagedDirectory of OUT alive);
-// the command then stamps its staging folder with write_scenario_stamp.
+// refused (InputError) unless `force`, or unless it is the same scenario edited: the copy in
+// OUT/scenario.yaml has the same `name`. Call it with OUT locked (a StagedDirectory of OUT alive);
+// the command then stamps its staging folder with write_scenario_stamp (and write_scenario_copy
+// where it writes an MDP, so that later commands on OUT find the scenario).
 void check_output_reuse(const std::string& out_dir, const Scenario& sc, bool force);
 void write_scenario_stamp(const std::string& dir, const Scenario& sc);
+void write_scenario_copy(const std::string& dir, const std::string& scenario_path);
+
+// Every file and folder that commands write into OUT from its MDP (docs/outputs.md). A command
+// that writes a new MDP (abstract, run, pareto or export of a scenario) replaces this whole set
+// (StagedDirectory::replace_output_set): nothing derived from an earlier MDP stays beside it.
+const std::vector<std::string>& mdp_derived_outputs();
 
 TriangularMdp abstract_scenario(const Scenario& sc, const AbstractionOptions& ab, BuildStats* stats);
 // Refuses (InputError) what abstract_scenario would refuse for memory; call it before

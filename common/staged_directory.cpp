@@ -9,7 +9,12 @@
 #include <sys/syscall.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <thread>
 #include <filesystem>
 #include <stdexcept>
 #include <system_error>
@@ -105,12 +110,18 @@ bool process_is_gone(pid_t pid) { return pid > 0 && ::kill(pid, 0) != 0 && errno
 // Written into a staging folder when every file is staged, just before they are moved in.
 constexpr const char* kCompleteMarker = ".complete";
 
-// Moves every file below `staging` (but the marker) over its name below `final_dir`.
+// Written into a staging folder by replace_output_set: the names (one a line, relative to the
+// output directory) of earlier outputs that go when these are moved in, unless staged again.
+constexpr const char* kReplacesList = ".replaces";
+
+// Moves every file below `staging` (but the marker and the list) over its name below
+// `final_dir`, then removes what the list names and nothing staged replaced.
 void move_in(const std::string& staging, const std::string& final_dir) {
   std::vector<fs::path> files;
   std::error_code ec;
   for (fs::recursive_directory_iterator it(staging, ec), end; !ec && it != end; it.increment(ec))
-    if (!it->is_directory() && it->path().lexically_relative(staging) != kCompleteMarker)
+    if (!it->is_directory() && it->path().lexically_relative(staging) != kCompleteMarker &&
+        it->path().lexically_relative(staging) != kReplacesList)
       files.push_back(fs::relative(it->path(), staging));
   if (ec) throw EnvironmentError(staging, "cannot list the staging folder", ec.value());
   for (const fs::path& rel : files) {
@@ -123,6 +134,16 @@ void move_in(const std::string& staging, const std::string& final_dir) {
     if (ec)
       throw EnvironmentError(to.string(), "cannot move " + (fs::path(staging) / rel).string() + " onto this file",
                              ec.value());
+  }
+  std::ifstream replaced(fs::path(staging) / kReplacesList);
+  for (std::string name; std::getline(replaced, name);) {
+    if (name.empty()) continue;
+    const bool staged_again = std::any_of(files.begin(), files.end(), [&](const fs::path& rel) {
+      return rel == name || *rel.begin() == name;
+    });
+    if (staged_again) continue;
+    fs::remove_all(fs::path(final_dir) / name, ec);
+    if (ec) throw EnvironmentError((fs::path(final_dir) / name).string(), "cannot remove this earlier output", ec.value());
   }
 }
 
@@ -195,7 +216,12 @@ int lock_directory(const std::string& dir) {
   throw EnvironmentError(dir, "cannot lock the output directory: it keeps being replaced", 0);
 }
 
+
+double g_lock_wait_s = 0.0;
+
 }  // namespace
+
+void set_lock_wait_seconds(double seconds) { g_lock_wait_s = std::isnan(seconds) || seconds < 0 ? 0.0 : seconds; }
 
 StagedDirectory::StagedDirectory(const std::string& final_dir) : final_(final_dir) {
   std::error_code ec;
@@ -204,11 +230,22 @@ StagedDirectory::StagedDirectory(const std::string& final_dir) : final_(final_di
   fs::create_directories(final_dir, ec);
   if (ec) throw EnvironmentError(final_dir, "cannot create the output directory", ec.value());
   lock_fd_ = lock_directory(final_dir);
+  if (lock_fd_ == kBusy && g_lock_wait_s > 0) {
+    // Polled rather than blocking in flock, so that SIGINT/SIGTERM end the wait as they end work.
+    const auto start = std::chrono::steady_clock::now();
+    while (lock_fd_ == kBusy &&
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() < g_lock_wait_s) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      lock_fd_ = lock_directory(final_dir);
+    }
+  }
   if (lock_fd_ == kBusy) {
     const std::string folders = staging_folders(final_dir);
+    const std::string waited =
+        g_lock_wait_s > 0 ? " (waited " + std::to_string(std::llround(std::min(g_lock_wait_s, 1e15))) + " s)" : "";
     throw OutputBusyError(final_dir + ": another tradeoff process is writing this output directory" +
-                          (folders.empty() ? "" : " (staging folder " + folders + ")") +
-                          "; expected it to finish first, or another -o");
+                          (folders.empty() ? "" : " (staging folder " + folders + ")") + waited +
+                          "; expected it to finish first (--wait-lock waits for it), or another -o");
   }
   // Without the lock a live writer's staging folder cannot be told from a dead one's: keep them.
   if (lock_fd_ >= 0) {
@@ -240,6 +277,16 @@ StagedDirectory::~StagedDirectory() {
 
 std::string StagedDirectory::final_path_of(const std::string& staged_file) const {
   return (fs::path(final_) / fs::path(staged_file).lexically_relative(staging_)).string();
+}
+
+void StagedDirectory::replace_output_set(const std::vector<std::string>& names) {
+  std::string text;
+  for (const std::string& n : names) text += n + "\n";
+  const std::string path = staging_ + "/" + kReplacesList;
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << text;
+  out.close();
+  if (!out) throw EnvironmentError(path, "cannot write the list of outputs this command replaces", errno);
 }
 
 void StagedDirectory::commit() {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace tradeoff {
 
@@ -34,6 +35,11 @@ class StagedDirectory {
   // The path a file staged at `staged_file` (below path()) will have after commit().
   std::string final_path_of(const std::string& staged_file) const;
   void commit();  // throws EnvironmentError if a file cannot be moved
+  // The command writes a whole new output set: the earlier outputs `names` (file or folder names
+  // relative to the directory) that it does not stage again are removed when it commits, also by
+  // the next command when a commit was cut short, so that nothing derived from an earlier MDP is
+  // left beside a new one. Files not named stay.
+  void replace_output_set(const std::vector<std::string>& names);
 
  private:
   std::string final_;
@@ -43,6 +49,11 @@ class StagedDirectory {
   bool moving_in_ = false;  // commit() has marked the folder complete
   int slot_ = -1;  // this folder's entry in the table the signal handler reads
 };
+
+// How long a StagedDirectory waits for another process's lock on its directory before throwing
+// OutputBusyError: 0 (the default) not at all, infinity for as long as it takes. Set once per
+// process, from --wait-lock or TRADEOFF_WAIT_LOCK (cli/options.h).
+void set_lock_wait_seconds(double seconds);
 
 // Removes the staging folder of every StagedDirectory not yet committed; async-signal-safe
 // (main's signal handler calls it).
