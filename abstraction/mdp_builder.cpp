@@ -19,6 +19,7 @@
 #include "abstraction/resampling.h"
 #include "abstraction/simulation_setup.h"
 #include "common/input_error.h"
+#include "common/memory_budget.h"
 #include "common/memory.h"
 #include "common/one_line_text.h"
 #include "common/progress.h"
@@ -417,7 +418,8 @@ class DiagonalBuilder {
 
 std::size_t default_memory_cap_bytes() { return physical_memory_bytes() / 2; }
 
-std::size_t estimate_build_memory_bytes(const Scenario& sc, std::uint64_t particles, unsigned threads) {
+std::vector<MemoryPart> build_memory_parts(const Scenario& sc, std::uint64_t particles, unsigned threads,
+                                           bool particles_from_command_line) {
   const int n = sc.waypoint_count();
   const std::size_t belief = BeliefParticles::bytes_for(sc.state_dim(), 1, per_particle_covariance(sc));
   const std::size_t per_particle = 3 * belief + 4 * 3 + 1 + 4;
@@ -426,10 +428,26 @@ std::size_t estimate_build_memory_bytes(const Scenario& sc, std::uint64_t partic
   const std::size_t ledger = 4 * 4 + 1;
   const std::size_t chain =
       sc.belief == BeliefModel::on_chain ? static_cast<std::size_t>(n + 1) * belief + static_cast<std::size_t>(n) * ledger : 0;
+  const std::string particle_source = particles_from_command_line ? "command line" : sc.source_path;
+  const std::string particle_field = particles_from_command_line ? "--particles" : "abstraction.particles";
+  const std::string N = std::to_string(particles), W = std::to_string(n);
+  std::vector<MemoryPart> parts;
+  parts.push_back({N + " particles per belief x " + std::to_string(threads) + " threads",
+                   static_cast<std::size_t>(threads) * per_particle * particles, particle_source, particle_field,
+                   "fewer particles or --threads"});
   // Per state: its choices in the MDP and, the larger part, the JSON tree write_mdp_json builds
   // (measured: 540 MB resident for warehouse-patrol's 45,454 states at 10^4 particles, 564 MB
-  // for its whole run; the estimate is 557 MiB).
-  return (static_cast<std::size_t>(threads) * per_particle + chain) * particles + states * 2000;
+  // for its whole run; the estimate is 557 MiB). The triangle grows as the waypoints squared.
+  parts.push_back({"the " + std::to_string(states) + " states of " + W + " waypoints", states * 2000, sc.source_path,
+                   "trajectory.waypoints", "fewer waypoints (a mission split in parts)"});
+  if (chain > 0)
+    parts.push_back({"the on-chain beliefs (" + W + " waypoints x " + N + " particles)", chain * particles,
+                     particle_source, particle_field, "fewer particles or waypoints"});
+  return parts;
+}
+
+std::size_t estimate_build_memory_bytes(const Scenario& sc, std::uint64_t particles, unsigned threads) {
+  return total_bytes(build_memory_parts(sc, particles, threads, false));
 }
 
 AbstractionWindow parse_window(const std::string& text) {
@@ -472,15 +490,13 @@ void check_build_memory(const Scenario& sc, const BuildOptions& options) {
   (void)resolve_window(sc, options);
   const std::uint64_t N = options.particles > 0 ? options.particles : sc.particles;
   const unsigned threads = std::max(1u, options.threads);
+  const bool from_command_line = options.particles > 0;
   if (N > 0xffffffffull)
-    throw InputError(sc.source_path, 0, "particles", "expected at most 4294967295 particles");
-  const std::size_t need = estimate_build_memory_bytes(sc, N, threads);
+    throw InputError(from_command_line ? "command line" : sc.source_path, 0,
+                     from_command_line ? "--particles" : "abstraction.particles",
+                     "expected at most 4294967295 particles, got " + std::to_string(N));
   const std::size_t cap = options.max_memory_bytes > 0 ? options.max_memory_bytes : default_memory_cap_bytes();
-  if (need > cap)
-    throw InputError(sc.source_path, 0, "particles",
-                     std::to_string(N) + " particles need about " + std::to_string(need >> 20) +
-                         " MiB, above the memory cap of " + std::to_string(cap >> 20) +
-                         " MiB; expected fewer particles or a larger --max-memory");
+  check_memory_budget(build_memory_parts(sc, N, threads, from_command_line), cap);
 }
 
 TriangularMdp build_mdp(const Scenario& scenario, const BuildOptions& options, BuildStats* stats) {

@@ -8,9 +8,11 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "abstraction/scenario.h"
 #include "abstraction/triangular_mdp.h"
+#include "common/memory_budget.h"
 
 namespace tradeoff {
 
@@ -43,6 +45,11 @@ std::size_t default_memory_cap_bytes();
 // What build_mdp will allocate for this many particles and threads (estimated before allocating).
 std::size_t estimate_build_memory_bytes(const Scenario& scenario, std::uint64_t particles,
                                         unsigned threads);
+
+// The same estimate by what drives it: particles x threads, the triangle's states (waypoints
+// squared), the on-chain beliefs (waypoints x particles), each named with its field.
+std::vector<MemoryPart> build_memory_parts(const Scenario& scenario, std::uint64_t particles, unsigned threads,
+                                           bool particles_from_command_line);
 
 // Throws InputError when build_mdp(scenario, options) would need more memory than the cap, so
 // that commands can refuse before they create any output file.

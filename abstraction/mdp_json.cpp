@@ -15,6 +15,9 @@
 namespace tradeoff {
 namespace {
 
+// The most waypoints an mdp.json may declare (a scenario has at most 2000).
+constexpr int kMaxMdpWaypoints = 100000;
+
 using nlohmann::ordered_json;
 
 const char* kind_name(StateKind k) {
@@ -76,13 +79,16 @@ struct Reader {
     if (!std::isfinite(d)) fail(path, "expected a finite number");
     return d;
   }
+  // Every integer is range-checked at the JSON number's full width before it is narrowed.
   std::uint64_t unsigned_int(const ordered_json& v, const std::string& path) const {
-    if (!v.is_number_unsigned()) fail(path, "expected a non-negative integer");
-    return v.get<std::uint64_t>();
+    return json_integer<std::uint64_t>(v, source, path);
   }
   std::int64_t integer(const ordered_json& v, const std::string& path) const {
-    if (!v.is_number_integer()) fail(path, "expected an integer");
-    return v.get<std::int64_t>();
+    return json_integer<std::int64_t>(v, source, path);
+  }
+  // A waypoint index i or j: -1 (the absorbing states) to the most waypoints a file may have.
+  int index(const ordered_json& v, const std::string& path) const {
+    return json_integer<int>(v, source, path, -1, kMaxMdpWaypoints);
   }
   std::string string(const ordered_json& v, const std::string& path) const {
     if (!v.is_string()) fail(path, "expected a string");
@@ -202,7 +208,7 @@ TriangularMdp read_mdp_json(std::istream& in, const std::string& source) {
   std::vector<MdpState> states(jstates.size());
   std::uint64_t particles = 0;
   if (n >= 0) {
-    if (n < 1 || n > 100000) r.fail("waypoints", "expected 1..100000 (or -1 for a general MDP)");
+    if (n < 1 || n > kMaxMdpWaypoints) r.fail("waypoints", "expected 1..100000 (or -1 for a general MDP)");
     particles = r.unsigned_int(r.get(root, "particles", "(root)"), "particles");
     if (particles == 0) r.fail("particles", "expected a positive integer");
     const std::size_t expected = static_cast<std::size_t>(n + 1) * static_cast<std::size_t>(n + 2) / 2 + 3;
@@ -219,9 +225,12 @@ TriangularMdp read_mdp_json(std::istream& in, const std::string& source) {
     if (r.unsigned_int(r.get(js, "id", path), path + ".id") != s)
       r.fail(path + ".id", "expected " + std::to_string(s) + " (states are listed in id order)");
     st.kind = parse_kind(r.string(r.get(js, "kind", path), path + ".kind"), path + ".kind");
-    st.i = static_cast<int>(r.integer(r.get(js, "i", path), path + ".i"));
-    st.j = static_cast<int>(r.integer(r.get(js, "j", path), path + ".j"));
+    st.i = r.index(r.get(js, "i", path), path + ".i");
+    st.j = r.index(r.get(js, "j", path), path + ".j");
     st.reached = r.unsigned_int(r.get(js, "reached", path), path + ".reached");
+    if (n >= 0 && st.reached > particles)
+      r.fail(path + ".reached", "expected at most the particle count " + std::to_string(particles) + ", got " +
+                                    std::to_string(st.reached));
     if (version >= 3 && js.contains("built")) {
       if (!js["built"].is_boolean()) r.fail(path + ".built", "expected true or false");
       st.built = js["built"].get<bool>();
@@ -262,6 +271,16 @@ TriangularMdp read_mdp_json(std::istream& in, const std::string& source) {
         ch.pruned = r.unsigned_int(jc[c]["pruned"], cpath + ".pruned");
         if (n < 0) r.fail(cpath + ".pruned", "expected pruned particles only in a triangular MDP");
       }
+      // Every particle of s_0^0 leaves by its first choice: its counts (and pruned ones) add up to
+      // the particle count, which is checked here, by name, before anything is derived from it.
+      if (n >= 0 && s == 0 && c == 0) {
+        std::uint64_t total = ch.pruned;
+        for (const Transition& t : ch.transitions) total += t.count;
+        if (total != particles)
+          r.fail("particles", "the counts of " + cpath + " sum to " + std::to_string(total) +
+                                  ", not to the particle count " + std::to_string(particles) +
+                                  "; expected the particle count the abstraction used");
+      }
       if (version >= 2 && jc[c].contains("spread")) ch.spread = read_spread(r, jc[c]["spread"], ch, cpath + ".spread");
       st.choices.push_back(std::move(ch));
     }
@@ -270,6 +289,9 @@ TriangularMdp read_mdp_json(std::istream& in, const std::string& source) {
   TriangularMdp mdp;
   if (n >= 0) {
     mdp = TriangularMdp(static_cast<int>(n), particles);
+    // Written for every MDP, read for a general one; here it must be the layout's.
+    if (root.contains("initial") && r.unsigned_int(root["initial"], "initial") != mdp.initial())
+      r.fail("initial", "expected " + std::to_string(mdp.initial()) + ", the initial state of the triangular layout");
     for (std::size_t s = 0; s < states.size(); ++s) {
       const MdpState& want = mdp.state(static_cast<StateId>(s));
       if (want.kind != states[s].kind || want.i != states[s].i || want.j != states[s].j)

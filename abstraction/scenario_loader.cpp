@@ -396,14 +396,30 @@ Scenario Loader::load(const YAML::Node& root) const {
 
   // Geometry consistency: the trajectory must make sense in the workspace.
   const CollisionMap coll(sc.workspace, robot_radius_m(sc), 0.25);
+  // What a colliding point meets: the first obstacle it is in (index, name, YAML line), else the
+  // bounds. A scenario may have dozens of obstacles.
+  const auto what_collides = [&](Point2 p) {
+    const double radius = robot_radius_m(sc);
+    std::ostringstream r;
+    r << radius;
+    const YAML::Node obs = ws["obstacles"];
+    for (std::size_t k = 0; k < w.obstacles.size(); ++k)
+      if (signed_distance(w.obstacles[k], p.x_m, p.y_m) - radius < 0)
+        return "inside obstacle workspace.obstacles[" + std::to_string(k) + "]" +
+               (obs[k]["name"].IsDefined() ? " '" + w.obstacle_names[k] + "'" : std::string()) + " (line " +
+               std::to_string(obs[k].Mark().line + 1) + ")" +
+               (radius > 0 ? ", inflated by the robot's radius " + r.str() + " m" : std::string());
+    return std::string("outside the workspace bounds") +
+           (radius > 0 ? " (by the robot's radius " + r.str() + " m)" : std::string());
+  };
   const YAML::Node init_node = tr["initial_state"];
   if (coll.clearance(sc.initial_state[0], sc.initial_state[1]) < 0)
-    fail(init_node, "trajectory.initial_state", "the initial position collides (inside an obstacle or outside the bounds)");
+    fail(init_node, "trajectory.initial_state",
+         "the initial position collides: " + what_collides({sc.initial_state[0], sc.initial_state[1]}));
   for (std::size_t k = 0; k < sc.waypoints.size(); ++k) {
     const Point2 p = sc.waypoints[k];
     if (coll.clearance(p.x_m, p.y_m) < 0)
-      fail(wps[k], "trajectory.waypoints[" + std::to_string(k) + "]",
-           "waypoint collides: inside an obstacle (inflated by the robot's radius for the rover) or outside the bounds");
+      fail(wps[k], "trajectory.waypoints[" + std::to_string(k) + "]", "waypoint collides: " + what_collides(p));
   }
   if (!point_in_polygon(w.target, sc.waypoints.back().x_m, sc.waypoints.back().y_m))
     fail(target, "workspace.target", "expected the target polygon to contain the last waypoint");

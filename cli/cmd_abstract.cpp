@@ -10,6 +10,7 @@
 #include "abstraction/scenario_loader.h"
 #include "cli/command.h"
 #include "cli/options.h"
+#include "cli/output_paths.h"
 #include "cli/pipeline.h"
 #include "common/input_error.h"
 #include "common/staged_directory.h"
@@ -38,6 +39,9 @@ int run_abstract(const std::vector<std::string>& args) {
   const Scenario sc = load_scenario(scenario_path);
   check_abstraction_memory(sc, ab);
   const std::uint64_t held_seed = held.enabled ? held_out_seed(held, ab.seed_set ? ab.seed : sc.seed) : 0;
+  OutputGuard guard;
+  guard.reads(scenario_path, "the scenario this command reads");
+  guard.check_directory(out_dir, "-o", {"scenario.hash", "mdp.json", kHeldOutMdpFile, "model*"});
   // Staged and moved into OUT whole, under OUT's lock (common/staged_directory.h).
   StagedDirectory staged(out_dir);
   check_output_reuse(out_dir, sc, ab.force);

@@ -10,6 +10,7 @@
 #include "abstraction/mdp_json.h"
 #include "cli/command.h"
 #include "cli/options.h"
+#include "cli/output_paths.h"
 #include "common/atomic_file.h"
 #include "cli/pipeline.h"
 #include "common/input_error.h"
@@ -55,6 +56,12 @@ int run_compare(const std::vector<std::string>& args) {
   const auto bounds = parse_duration_bounds(durations, "--durations");
   if (out_dir.empty()) out_dir = (fs::path(dir_a).lexically_normal().parent_path() / "compare").string();
   const std::size_t memory_cap = memory_cap_bytes(max_memory_mb);
+  OutputGuard guard;
+  for (const std::string& dir : {dir_a, dir_b}) {
+    guard.reads((fs::path(dir) / "mdp.json").string(), "an MDP this command reads");
+    guard.reads((fs::path(dir) / "pareto.json").string(), "a Pareto front this command reads");
+  }
+  guard.check_directory(out_dir, "-o", {"compare.md", "compare.csv", "figures/"});
   // DIR is locked and its files staged, then moved in together (docs/reliability.md).
   StagedDirectory staged(out_dir);
 

@@ -12,6 +12,7 @@
 #include "abstraction/scenario_loader.h"
 #include "cli/command.h"
 #include "cli/options.h"
+#include "cli/output_paths.h"
 #include "cli/pipeline.h"
 #include "common/input_error.h"
 #include "common/staged_directory.h"
@@ -63,9 +64,13 @@ int run_export(const std::vector<std::string>& args) {
   bool duration = exporters::has_duration_objective(objective_names);
   std::error_code ec;
   std::optional<StagedDirectory> staged;  // OUT2, locked, written whole (docs/reliability.md)
+  OutputGuard guard;
+  const std::vector<std::string> writes = {"scenario.hash", "model*"};
   if (ends_with(input, ".yaml") || ends_with(input, ".yml")) {
     const Scenario sc = load_scenario(input);
     check_abstraction_memory(sc, ab);
+    guard.reads(input, "the scenario this command reads");
+    guard.check_directory(out_dir, "-o", writes);
     staged.emplace(out_dir);
     check_output_reuse(out_dir, sc, ab.force);
     write_scenario_stamp(staged->path(), sc);
@@ -73,6 +78,11 @@ int run_export(const std::vector<std::string>& args) {
     mdp = abstract_scenario(sc, ab, &stats);
     if (!vm.count("objectives")) duration = exporters::scenario_has_duration_objective(sc);
   } else if (ends_with(input, ".tra")) {
+    const std::string prefix = input.substr(0, input.size() - 4);
+    guard.reads(input, "the explicit model this command reads");
+    guard.reads(prefix + ".lab", "the labels of the explicit model this command reads");
+    guard.check_directory(out_dir, "-o", writes);
+    OutputGuard::check_same_mdp(out_dir, "-o", input, "its models");
     staged.emplace(out_dir);
     mdp = exporters::read_explicit_model(input, nullptr, ab.max_memory_bytes());
   } else {
@@ -83,6 +93,9 @@ int run_export(const std::vector<std::string>& args) {
                                         ? "no mdp.json in this directory (run 'tradeoff abstract' first)"
                                         : "no such file: expected a scenario (.yaml), an output directory, "
                                           "an mdp.json or a .tra file");
+    guard.reads(json, "the MDP this command reads");
+    guard.check_directory(out_dir, "-o", writes);
+    OutputGuard::check_same_mdp(out_dir, "-o", json, "its models");
     staged.emplace(out_dir);
     mdp = read_mdp_json(json, ab.max_memory_bytes());
   }

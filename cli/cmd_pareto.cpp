@@ -12,6 +12,7 @@
 #include "abstraction/scenario_loader.h"
 #include "cli/command.h"
 #include "cli/options.h"
+#include "cli/output_paths.h"
 #include "cli/pipeline.h"
 #include "common/atomic_file.h"
 #include "common/input_error.h"
@@ -85,10 +86,23 @@ int run_pareto(const std::vector<std::string>& args) {
   std::error_code ec;
   // OUT is locked, its inputs read and its new files staged, then moved in together.
   std::optional<StagedDirectory> staged;
+  OutputGuard guard;
+  guard.reads(scenario_path, "the scenario this command reads (--scenario)");
+  const std::vector<std::string> writes = {"pareto.csv", "pareto.json", "prism/"};
+  // The model read (mdp.json, or an explicit model.tra) is checked against OUT before OUT is locked.
+  auto guard_model = [&](const std::string& model, const std::string& role) {
+    guard.reads(model, role);
+    guard.check_directory(out_dir, "-o", writes);
+    OutputGuard::check_same_mdp(out_dir, "-o", model, "its Pareto front (pareto.json)");
+  };
   if (fs::is_directory(input, ec)) {
     if (out_dir.empty()) out_dir = input;
-    staged.emplace(out_dir);
     const fs::path json = fs::path(input) / "mdp.json";
+    if (fs::exists(json, ec))
+      guard_model(json.string(), "the MDP this command reads");
+    else
+      guard_model((fs::path(input) / "model.tra").string(), "the explicit model this command reads");
+    staged.emplace(out_dir);
     if (fs::exists(json, ec)) {
       mdp = read_mdp_json(json.string(), ab.max_memory_bytes());
     } else if (fs::exists(fs::path(input) / "model.tra", ec)) {
@@ -100,6 +114,8 @@ int run_pareto(const std::vector<std::string>& args) {
     if (out_dir.empty()) throw InputError("command line", 0, "-o", "a scenario needs -o OUT for the results");
     scenario = load_scenario(input);
     check_abstraction_memory(*scenario, ab);
+    guard.reads(input, "the scenario this command reads");
+    guard.check_directory(out_dir, "-o", {"scenario.hash", "mdp.json", "pareto.csv", "pareto.json", "prism/"});
     staged.emplace(out_dir);
     check_output_reuse(out_dir, *scenario, ab.force);
     write_scenario_stamp(staged->path(), *scenario);
@@ -111,6 +127,7 @@ int run_pareto(const std::vector<std::string>& args) {
     // A model file: the results go beside it unless -o says otherwise.
     if (out_dir.empty()) out_dir = fs::path(input).parent_path().string();
     if (out_dir.empty()) out_dir = ".";
+    guard_model(input, has_extension(input, {".tra"}) ? "the explicit model this command reads" : "the MDP this command reads");
     staged.emplace(out_dir);
     if (has_extension(input, {".tra"}))
       mdp = read_explicit_checked(input, &explicit_info, ab.max_memory_bytes());

@@ -17,6 +17,7 @@
 #include "abstraction/simulation_setup.h"
 #include "cli/command.h"
 #include "cli/options.h"
+#include "cli/output_paths.h"
 #include "cli/pipeline.h"
 #include "common/atomic_file.h"
 #include "common/file_bytes.h"
@@ -106,6 +107,14 @@ int run_run(const std::vector<std::string>& args) {
   mc.show_progress = !ab.quiet;
   mc.max_memory_bytes = ab.max_memory_bytes();
   check_validation_memory(sc, setup, mc);  // refused now, not after the abstraction
+  // OUT/scenario.yaml is not in the list: it is the scenario's own bytes, so `run OUT/scenario.yaml
+  // -o OUT` (a rerun from OUT's copy) rewrites it unchanged.
+  OutputGuard guard;
+  guard.reads(scenario_path, "the scenario this command reads");
+  guard.check_directory(out_dir, "-o",
+                        {"scenario.hash", "mdp.json", kHeldOutMdpFile, "model*", "pareto.csv", "pareto.json",
+                         "schedules/", "design_points.csv", "validation.json", "validation.csv", "trajectories/",
+                         "figures/", "report.md"});
   // Everything is written into a staging folder and moved into OUT at the end: an interrupted
   // run leaves OUT as the previous run left it, not half old and half new.
   StagedDirectory staged(out_dir);

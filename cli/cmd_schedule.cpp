@@ -17,6 +17,7 @@
 #include "abstraction/scenario_loader.h"
 #include "cli/command.h"
 #include "cli/options.h"
+#include "cli/output_paths.h"
 #include "cli/pipeline.h"
 #include "common/atomic_file.h"
 #include "common/bounded_json.h"
@@ -27,6 +28,7 @@
 #include "solver/mixture.h"
 #include "solver/objective.h"
 #include "solver/pareto_front.h"
+#include "solver/pareto_json_check.h"
 #include "solver/pareto_report.h"
 #include "solver/prediction_error.h"
 #include "solver/query.h"
@@ -62,6 +64,7 @@ std::vector<Objective> front_objectives(const std::string& out_dir, const std::s
   if (in) {
     check_json_file_memory(pj.string(), memory_cap_bytes(0));  // the default cap
     const nlohmann::json root = parse_bounded_json<nlohmann::json>(in, pj.string());
+    check_pareto_json_numbering(root, pj.string());
     if (!root.contains("objectives") || !root["objectives"].is_array())
       throw InputError(pj.string(), 0, "objectives", "expected an array of objective names");
     std::vector<std::string> names;
@@ -186,8 +189,16 @@ int run_schedule(const std::vector<std::string>& args) {
   // OUT is locked while its mdp.json and pareto.json are read and PRISM works in OUT/prism/, so
   // no other writer replaces them meanwhile (a second one is refused, exit 6); the default
   // OUT/schedule.csv is staged and moved in, another -o file written atomically.
-  StagedDirectory staged(out_dir);
   const bool staged_output = fs::path(output) == fs::path(out_dir) / "schedule.csv";
+  if (!staged_output) {
+    OutputGuard guard;
+    guard.reads(json.string(), "the MDP this command reads");
+    guard.reads((fs::path(out_dir) / "pareto.json").string(), "the Pareto front this command reads");
+    guard.reads(scenario_path, "the scenario this command reads (--scenario)");
+    if (held_out) guard.reads((fs::path(out_dir) / kHeldOutMdpFile).string(), "the held-out MDP this command reads");
+    guard.check_file(output, "-o", "the schedule");
+  }
+  StagedDirectory staged(out_dir);
   const std::string written = staged_output ? (fs::path(staged.path()) / "schedule.csv").string() : output;
   const TriangularMdp mdp = read_mdp_json(json.string(), memory_cap_bytes(0));  // the default cap
   if (!mdp.is_triangular())

@@ -12,6 +12,7 @@
 #include "abstraction/simulation_setup.h"
 #include "cli/command.h"
 #include "cli/options.h"
+#include "cli/output_paths.h"
 #include "cli/pipeline.h"
 #include "common/input_error.h"
 #include "common/staged_directory.h"
@@ -60,6 +61,12 @@ int run_simulate(const std::vector<std::string>& args) {
     throw InputError(scenario_path, 0, "", "scenario not found (give --scenario FILE)");
   const fs::path json = fs::path(out_dir) / "mdp.json";
   if (!fs::exists(json, ec)) throw InputError(json.string(), 0, "", "not found (run `tradeoff abstract` first)");
+  OutputGuard guard;
+  guard.reads(json.string(), "the MDP this command reads");
+  guard.reads(scenario_path, "the scenario this command reads");
+  for (const std::string& file : schedule_files) guard.reads(file, "a schedule this command reads (--schedule)");
+  if (held_out) guard.reads((fs::path(out_dir) / kHeldOutMdpFile).string(), "the held-out MDP this command reads");
+  guard.check_directory(out_dir, "OUT", {"validation.json", "validation.csv", "trajectories/"});
   // OUT is locked, read and its new files staged, then moved in together (docs/reliability.md).
   StagedDirectory staged(out_dir);
   const Scenario sc = load_scenario(scenario_path);

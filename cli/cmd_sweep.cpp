@@ -16,6 +16,7 @@
 
 #include "cli/command.h"
 #include "cli/options.h"
+#include "cli/output_paths.h"
 #include "cli/pipeline.h"
 #include "common/atomic_file.h"
 #include "common/file_bytes.h"
@@ -247,6 +248,12 @@ int run_sweep(const std::vector<std::string>& args) {
                              one_line_text(plan.name), plan.designs.size(), t_plan);
     return kOk;
   }
+  // OUT/sweep.yaml is not in the list: it is the sweep file's own bytes (a resume from OUT's copy).
+  OutputGuard guard;
+  guard.reads(input, "the sweep file this command reads");
+  guard.reads(spec.base_path, "the base scenario this command reads");
+  guard.check_directory(out_dir, "-o",
+                        {"plan.json", "designs/", "sweep.csv", "sweep.json", "sweep.md", "timing.csv", "figures/", "slurm/"});
   check_sweep_output(out_dir, force);
   StagedDirectory staged(out_dir);
   // The designs of a Slurm job still in the queue would be written twice.

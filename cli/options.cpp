@@ -1,6 +1,7 @@
 #include "cli/options.h"
 
 #include <cmath>
+#include <cstdint>
 #include <iostream>
 #include <thread>
 
@@ -51,6 +52,13 @@ void refuse_out_of_range(const std::string& command, const po::variables_map& vm
   if (vm.count("max-memory") && vm["max-memory"].as<double>() < 0)
     throw InputError("command line", 0, "--max-memory", "expected a number of MiB >= 0 (0 = half of physical memory)");
   if (vm.count("threads")) (void)resolve_threads(vm["threads"].as<unsigned>());
+  // --particles has no default of its own (absent: the scenario's count), so a 0 given here would
+  // silently mean the scenario's value; it is refused instead.
+  if (vm.count("particles") && !vm["particles"].defaulted())
+    if (const auto* n = boost::any_cast<std::uint64_t>(&vm["particles"].value()); n && *n == 0)
+      throw InputError("command line", 0, "--particles",
+                       "expected at least 1 particle per belief, got 0 (leave --particles out for the scenario's "
+                       "abstraction.particles)");
 }
 
 }  // namespace

@@ -17,7 +17,7 @@ namespace tradeoff::cli {
 
 void add_abstraction_options(po::options_description& opts, AbstractionOptions& ab) {
   opts.add_options()
-      ("particles,N", po::value(&ab.particles), "particles per belief (default: the scenario's)")
+      ("particles,N", po::value(&ab.particles), "particles per belief, at least 1 (default: the scenario's)")
       ("seed", po::value(&ab.seed), "random seed (default: the scenario's)")
       ("threads,j", po::value(&ab.threads)->default_value(0), "worker threads (0 = every core; at most 1024)")
       ("max-memory", po::value(&ab.max_memory_mb)->default_value(0),

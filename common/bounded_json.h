@@ -11,7 +11,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <istream>
+#include <limits>
 #include <string>
+#include <type_traits>
 
 #include "common/input_error.h"
 
@@ -62,6 +64,32 @@ Json parse_bounded_json(std::istream& in, const std::string& source) {
   } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for 1e999
     throw InputError(source, 0, "", std::string("not valid JSON: ") + e.what());
   }
+}
+
+// The integer at `v`, range-checked at the JSON number's full width before it is narrowed to T:
+// InputError naming `source` and `field` for a non-integer, a negative value where T is
+// unsigned, or a value outside [lo, hi] (4294967298 must not become 2 in an int). A number
+// beyond 64 bits reaches nlohmann as a double and is refused with its text.
+template <class T, class Json>
+T json_integer(const Json& v, const std::string& source, const std::string& field,
+               T lo = std::numeric_limits<T>::min(), T hi = std::numeric_limits<T>::max()) {
+  static_assert(std::is_integral_v<T> && sizeof(T) <= 8);
+  const std::string range = "an integer from " + std::to_string(lo) + " to " + std::to_string(hi);
+  if (v.is_number_unsigned()) {
+    const std::uint64_t u = v.template get<std::uint64_t>();
+    const bool above_lo = lo < T{1} || u >= static_cast<std::uint64_t>(lo);
+    if (above_lo && u <= static_cast<std::uint64_t>(hi)) return static_cast<T>(u);
+    throw InputError(source, 0, field, "expected " + range + ", got " + std::to_string(u));
+  }
+  if (v.is_number_integer()) {  // negative (nlohmann keeps non-negative integers unsigned)
+    const std::int64_t i = v.template get<std::int64_t>();
+    if constexpr (std::is_signed_v<T>)
+      if (i >= static_cast<std::int64_t>(lo) && i <= static_cast<std::int64_t>(hi)) return static_cast<T>(i);
+    throw InputError(source, 0, field, "expected " + range + ", got " + std::to_string(i));
+  }
+  if (v.is_number_float())
+    throw InputError(source, 0, field, "expected " + range + ", got " + v.dump());
+  throw InputError(source, 0, field, "expected " + range);
 }
 
 }  // namespace tradeoff

@@ -64,6 +64,8 @@ class LineReader {
     const std::string& t = l.tokens.at(k);
     std::uint64_t v = 0;
     auto [p, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+    if (ec == std::errc::result_out_of_range)
+      fail(l.number, std::string(what) + " " + t + " is out of range; expected an integer from 0 to 18446744073709551615");
     if (ec != std::errc() || p != t.data() + t.size())
       fail(l.number, std::string("expected ") + what + " (a non-negative integer), found \"" + t + "\"");
     return v;
@@ -116,7 +118,9 @@ Header read_header(LineReader& r, const char* entries_what) {
   h.entries = r.unsigned_at(*l, 2, entries_what);
   h.line = l->number;
   if (h.states == 0) r.fail(l->number, "the model has no state");
-  if (h.states > 100000000) r.fail(l->number, "too many states for this tool");
+  if (h.states > 100000000)
+    r.fail(l->number, "the header declares " + std::to_string(h.states) +
+                          " states, too many for this tool; expected at most 100000000");
   return h;
 }
 

@@ -15,6 +15,7 @@
 
 #include "abstraction/scenario_loader.h"
 #include "common/atomic_file.h"
+#include "common/bounded_json.h"
 #include "common/file_bytes.h"
 #include "common/input_error.h"
 #include "common/one_line_text.h"
@@ -425,9 +426,10 @@ SweepPlan read_plan(const std::string& out_dir) {
     plan.requirements_text = j.at("requirements").get<std::string>();
     if (!plan.requirements_text.empty())
       plan.requirements = parse_constraints(plan.requirements_text, path, "requirements");
-    plan.runs = j.at("runs").get<std::uint64_t>();
+    // Integers range-checked at full width: a threads_per_design of 2^32 + 2 is not 2.
+    plan.runs = json_integer<std::uint64_t>(j.at("runs"), path, "runs", 1);
     plan.tradeoff_p_targ = j.at("tradeoff_p_targ").get<double>();
-    plan.threads_per_design = j.at("threads_per_design").get<unsigned>();
+    plan.threads_per_design = json_integer<unsigned>(j.at("threads_per_design"), path, "threads_per_design", 1, 1024);
     plan.figures = j.at("figures").get<bool>();
     plan.parameter_names = j.at("parameters").get<std::vector<std::string>>();
     plan.parameter_numeric = j.at("parameter_numeric").get<std::vector<bool>>();

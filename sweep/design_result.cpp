@@ -8,6 +8,7 @@
 
 #include "abstraction/mdp_json.h"
 #include "common/atomic_file.h"
+#include "common/bounded_json.h"
 #include "common/input_error.h"
 #include "validation/design_comparison.h"
 
@@ -78,8 +79,9 @@ DesignResult evaluate_design(const std::string& design_dir, const Design& design
   std::ifstream in(validation, std::ios::binary);
   try {
     const nlohmann::json v = nlohmann::json::parse(in);
-    r.fidelity_values = v.at("verdict").at("values").get<std::size_t>();
-    r.fidelity_inconsistent = v.at("verdict").at("inconsistent").get<std::size_t>();
+    r.fidelity_values = json_integer<std::size_t>(v.at("verdict").at("values"), validation, "verdict.values");
+    r.fidelity_inconsistent =
+        json_integer<std::size_t>(v.at("verdict").at("inconsistent"), validation, "verdict.inconsistent");
   } catch (const nlohmann::json::exception& e) {
     throw InputError(validation, 0, "verdict", std::string("unreadable: ") + e.what());
   }
@@ -123,9 +125,13 @@ std::optional<DesignResult> read_design_result(const std::string& design_dir) {
     r.answers.p_coll_min = number(j.at("P_coll_min"));
     if (!j.at("sigma_on").is_null()) r.sigma_on = values_from(j.at("sigma_on"));
     if (!j.at("sigma_off").is_null()) r.sigma_off = values_from(j.at("sigma_off"));
-    r.vertices = j.at("vertices").get<std::size_t>();
-    r.fidelity_values = j.at("fidelity").at("values").get<std::size_t>();
-    r.fidelity_inconsistent = j.at("fidelity").at("inconsistent").get<std::size_t>();
+    // A count that is not a non-negative 64-bit integer would be wrapped: not a result of ours.
+    for (const nlohmann::json* v : {&j.at("vertices"), &j.at("fidelity").at("values"), &j.at("fidelity").at("inconsistent")})
+      if (!v->is_number_unsigned()) return std::nullopt;
+    const auto count = [](const nlohmann::json& v) { return v.get<std::size_t>(); };
+    r.vertices = count(j.at("vertices"));
+    r.fidelity_values = count(j.at("fidelity").at("values"));
+    r.fidelity_inconsistent = count(j.at("fidelity").at("inconsistent"));
     r.wall_s = j.at("wall_s").get<double>();
     return r;
   } catch (const nlohmann::json::exception&) {

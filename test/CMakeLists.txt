@@ -12,7 +12,7 @@ set(TRADEOFF_INPUT_TESTS
   prism_explicit_files_test prism_installation_test process_runner_test
   atomic_file_test staged_directory_test solver_brute_force_test solver_cli_test
   bad_inputs_test hostile_inputs_test atomic_outputs_test environment_errors_test memory_cap_test
-  sweep_spec_test)
+  sweep_spec_test cli_output_paths_test integer_fields_test)
 
 # tradeoff_test(NAME SOURCE DEPS...): one test executable per unit.
 option(TRADEOFF_SKIP_MISSING_TESTS "Skip tests whose source file does not exist yet" OFF)

@@ -9,6 +9,7 @@
 
 #include "common/bounded_json.h"
 #include "common/input_error.h"
+#include "solver/pareto_json_check.h"
 #include "common/one_line_text.h"
 #include "solver/front_lp.h"
 #include "solver/pareto_report.h"
@@ -110,16 +111,23 @@ FrontFile read_front_json(const std::string& path, std::size_t max_memory_bytes)
   if (!in) throw InputError(path, 0, "", "cannot be read (run `tradeoff run` or `tradeoff pareto` first)");
   check_json_file_memory(path, max_memory_bytes);
   const nlohmann::json root = parse_bounded_json<nlohmann::json>(in, path);
+  check_pareto_json_numbering(root, path);
   FrontFile f;
   f.scenario_name = root.value("scenario_name", std::string());
   if (!root.contains("objectives") || !root["objectives"].is_array())
     throw InputError(path, 0, "objectives", "expected an array of objective names");
   std::vector<std::string> names;
-  for (const auto& n : root["objectives"]) names.push_back(n.get<std::string>());
+  for (const auto& n : root["objectives"]) {
+    if (!n.is_string()) throw InputError(path, 0, "objectives", "expected objective names");
+    names.push_back(n.get<std::string>());
+  }
   f.objectives = parse_objectives(names, path, "objectives");
   if (!root.contains("vertices") || !root["vertices"].is_array())
     throw InputError(path, 0, "vertices", "expected an array");
-  for (const auto& v : root["vertices"]) f.vertices.push_back(values_from(v.at("values"), path));
+  for (const auto& v : root["vertices"]) {
+    if (!v.is_object() || !v.contains("values")) throw InputError(path, 0, "vertices", "expected vertices with values");
+    f.vertices.push_back(values_from(v["values"], path));
+  }
   if (root.contains("sigma_on") && root["sigma_on"].is_object()) f.sigma_on = values_from(root["sigma_on"]["values"], path);
   if (root.contains("sigma_off") && root["sigma_off"].is_object())
     f.sigma_off = values_from(root["sigma_off"]["values"], path);

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "common/input_error.h"
+#include "common/memory_budget.h"
 #include "common/memory.h"
 #include "common/progress.h"
 #include "common/worker_threads.h"
@@ -91,8 +92,11 @@ int trace_decimation(const Scenario& sc, const SimulationSetup& setup, const Mon
 
 }  // namespace
 
-std::size_t estimate_validation_memory_bytes(const Scenario& sc, const SimulationSetup& setup,
-                                             const MonteCarloOptions& options) {
+std::vector<MemoryPart> validation_memory_parts(const Scenario& sc, const SimulationSetup& setup,
+                                                const MonteCarloOptions& options) {
+  auto bytes = [](double b) {
+    return b >= 1.8e19 ? std::numeric_limits<std::size_t>::max() : static_cast<std::size_t>(b);
+  };
   const double runs = static_cast<double>(options.runs);
   const double per_run = static_cast<double>(sizeof(RobotOutcome) + 3 * sizeof(double));
   // The longest run: every law to its timeout (or its nominal duration), plus a boot.
@@ -100,23 +104,29 @@ std::size_t estimate_validation_memory_bytes(const Scenario& sc, const Simulatio
   const double timeout_steps = sc.controller.timeout_s / sc.dt_s;
   for (const NominalLaw& law : setup.chain.laws) steps += std::max<double>(law.delta_steps, timeout_steps) + setup.boot_steps;
   const double decimation = trace_decimation(sc, setup, options);
-  const double recorded = static_cast<double>(std::min<std::uint64_t>(options.recorded_runs, options.runs));
-  const double traces = recorded * (steps / decimation + 2.0) * sizeof(TrajectoryPoint);
-  const double blocks = static_cast<double>(std::max(1u, options.threads)) * (1u << 20);  // 512 robots' lanes
-  const double total = runs * per_run + traces + blocks;
-  return total >= 1.8e19 ? std::numeric_limits<std::size_t>::max() : static_cast<std::size_t>(total);
+  const std::uint64_t recorded_runs = std::min<std::uint64_t>(options.recorded_runs, options.runs);
+  const double traces = static_cast<double>(recorded_runs) * (steps / decimation + 2.0) * sizeof(TrajectoryPoint);
+  const unsigned threads = std::max(1u, options.threads);
+  const double blocks = static_cast<double>(threads) * (1u << 20);  // 512 robots' lanes
+  return {{std::to_string(options.runs) + " closed-loop runs", bytes(runs * per_run), "command line", "--runs",
+           "fewer runs"},
+          {"the " + std::to_string(recorded_runs) + " recorded trajectories of the longest possible run (" +
+               std::to_string(sc.waypoint_count()) + " waypoints, each law up to controller.timeout_s)",
+           bytes(traces), sc.source_path, "trajectory.waypoints", "fewer waypoints or a shorter controller.timeout_s"},
+          {"the lanes of " + std::to_string(threads) + " threads", bytes(blocks), "command line", "--threads",
+           "fewer --threads"}};
+}
+
+std::size_t estimate_validation_memory_bytes(const Scenario& sc, const SimulationSetup& setup,
+                                             const MonteCarloOptions& options) {
+  return total_bytes(validation_memory_parts(sc, setup, options));
 }
 
 void check_validation_memory(const Scenario& sc, const SimulationSetup& setup, const MonteCarloOptions& options) {
   if (options.runs > kMaxValidationRuns)
     throw InputError("command line", 0, "--runs", "expected at most " + std::to_string(kMaxValidationRuns) + " runs");
-  const std::size_t need = estimate_validation_memory_bytes(sc, setup, options);
   const std::size_t cap = options.max_memory_bytes > 0 ? options.max_memory_bytes : physical_memory_bytes() / 2;
-  if (need > cap)
-    throw InputError("command line", 0, "--runs",
-                     std::to_string(options.runs) + " closed-loop runs need about " + std::to_string(need >> 20) +
-                         " MiB, above the memory cap of " + std::to_string(cap >> 20) +
-                         " MiB; expected fewer runs or a larger --max-memory");
+  check_memory_budget(validation_memory_parts(sc, setup, options), cap);
 }
 
 ValidationResult run_monte_carlo(const Scenario& sc, const SimulationSetup& setup, const Schedule& schedule,

@@ -401,7 +401,47 @@ TEST(MdpBuilder, RefusesParticleCountsAboveTheMemoryCap) {
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("MiB"), std::string::npos);
-    EXPECT_EQ(e.field(), "particles");
+    // The count came from the options (--particles), not from the scenario file.
+    EXPECT_EQ(e.file(), "command line");
+    EXPECT_EQ(e.field(), "--particles");
+    EXPECT_NE(e.problem().find("mostly for 1000000000 particles per belief x 1 threads"), std::string::npos) << e.what();
+  }
+  o.particles = 0;
+  BuildOptions from_file = o;
+  Scenario many = sc;
+  many.particles = 1000000000;
+  try {
+    check_build_memory(many, from_file);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "fixture.yaml");
+    EXPECT_EQ(e.field(), "abstraction.particles");
+  }
+}
+
+// The triangle's states grow as the waypoints squared: at 10 particles a long route is refused
+// for its waypoints, by the parts' own figures (2000 bytes a state, hand-computed below).
+TEST(MdpBuilder, BlamesTheWaypointsWhenTheyDriveTheMemory) {
+  Scenario sc = load_scenario_text(scenario_yaml(), "fixture.yaml");
+  const Point2 last = sc.waypoints.back();
+  sc.waypoints.assign(1999, sc.waypoints.front());
+  sc.waypoints.push_back(last);
+  sc.particles = 10;
+  const auto parts = build_memory_parts(sc, 10, 2, false);
+  ASSERT_GE(parts.size(), 2u);
+  EXPECT_EQ(parts[1].bytes, std::size_t{2001} * 2002 / 2 * 2000 + 3 * 2000);  // 2,003,004 states
+  EXPECT_EQ(parts[1].field, "trajectory.waypoints");
+  EXPECT_LT(parts[0].bytes, std::size_t{1} << 20);  // 10 particles x 2 threads: under a MiB
+  BuildOptions o = quiet();
+  o.threads = 2;
+  o.max_memory_bytes = std::size_t{512} << 20;
+  try {
+    check_build_memory(sc, o);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "trajectory.waypoints") << e.what();
+    EXPECT_NE(e.problem().find("mostly for the 2003004 states of 2000 waypoints"), std::string::npos) << e.what();
+    EXPECT_NE(e.problem().find("expected fewer waypoints"), std::string::npos) << e.what();
   }
 }
 

@@ -105,7 +105,11 @@
 - name: yaml-waypoint-in-obstacle
   args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
   exit: 2
-  stderr: [scenario.yaml, ':25:', 'trajectory.waypoints[1]', waypoint collides]
+  stderr: [scenario.yaml, ':25:', 'trajectory.waypoints[1]', waypoint collides, "inside obstacle workspace.obstacles[0] 'block' (line 20)"]
+- name: yaml-waypoint-in-unnamed-obstacle
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [scenario.yaml, ':28:', 'trajectory.waypoints[3]', 'waypoint collides: inside obstacle workspace.obstacles[2] (line 24)']
 - name: yaml-target-misses-last-waypoint
   args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
   exit: 2
@@ -221,7 +225,35 @@
 - name: cli-particles-over-memory-cap
   args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q, --particles, '4000000000', --max-memory, '64']
   exit: 2
-  stderr: [field 'particles', 4000000000 particles need about, 'MiB, above the memory cap of 64 MiB', --max-memory]
+  stderr: ['command line: field ''--particles''', 'above the memory cap of 64 MiB, mostly for 4000000000 particles per belief x', fewer particles, --max-memory]
+- name: cli-waypoints-over-memory-cap
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q, --max-memory, '512', -j, '2']
+  exit: 2
+  stderr: ['scenario.yaml: field ''trajectory.waypoints''', 'about 3820 MiB needed, above the memory cap of 512 MiB, mostly for the 2003004 states of 2000 waypoints', '0 MiB for 10 particles per belief x 2 threads', expected fewer waypoints]
+- name: cli-particles-zero
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q, --particles, '0']
+  exit: 2
+  stderr: [field '--particles', 'expected at least 1 particle per belief, got 0']
+- name: mdp-json-index-wraps
+  args: [pareto, '{case}/mdp.json', -o, '{out}', -q]
+  exit: 2
+  stderr: [mdp.json, "field 'states[3].i'", 'expected an integer from -1 to 100000, got 4294967298']
+- name: pareto-json-version-wraps
+  args: [schedule, '{case}', --vertex, '1']
+  exit: 2
+  stderr: [pareto.json, field 'version', 'expected an integer from 1 to 2, got 4294967298']
+- name: explicit-index-beyond-64-bits
+  args: [pareto, '{case}/model.tra', -o, '{out}', -q]
+  exit: 2
+  stderr: ['model.tra:4:', the target state 18446744073709551618 is out of range]
+- name: output-schedule-over-its-mdp
+  args: [schedule, '{case}', --vertex, '1', -o, '{case}/mdp.json']
+  exit: 2
+  stderr: [field '-o', '/mdp.json would write the schedule over the MDP this command reads']
+- name: output-abstract-over-its-scenario
+  args: [abstract, '{case}/mdp.json', -o, '{case}', -q]
+  exit: 2
+  stderr: [field '-o', 'would write mdp.json (an output of this command) over the scenario this command reads']
 - name: cli-unknown-command
   args: [abstrct, '{out}']
   exit: 2

@@ -1,2 +1,4 @@
 tradeoff_test(cli_abstract_test cli_abstract_test.cpp tradeoff_abstraction)
 tradeoff_test(cli_held_out_test held_out_test.cpp tradeoff_solver tradeoff_abstraction nlohmann_json::nlohmann_json)
+tradeoff_test(cli_output_paths_test output_paths_test.cpp)
+add_dependencies(cli_output_paths_test tradeoff)

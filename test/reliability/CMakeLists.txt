@@ -10,3 +10,6 @@ tradeoff_test(hostile_inputs_test hostile_inputs_test.cpp tradeoff_validation tr
 foreach(t bad_inputs_test atomic_outputs_test environment_errors_test memory_cap_test)
   add_dependencies(${t} tradeoff)
 endforeach()
+tradeoff_test(integer_fields_test integer_fields_test.cpp tradeoff_validation tradeoff_exporters tradeoff_solver
+  tradeoff_abstraction nlohmann_json::nlohmann_json)
+add_dependencies(integer_fields_test tradeoff)
