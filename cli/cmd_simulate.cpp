@@ -15,6 +15,7 @@
 #include "cli/command.h"
 #include "cli/console.h"
 #include "cli/options.h"
+#include "cli/output_paths.h"
 #include "cli/pipeline.h"
 #include "common/input_error.h"
 #include "common/staged_directory.h"
@@ -71,6 +72,12 @@ int run_simulate(const std::vector<std::string>& args) {
   // beside them, not over them, unless -o says otherwise.
   const bool beside_run = dest_dir.empty() && fs::exists(fs::path(out_dir) / "report.md", ec);
   if (dest_dir.empty()) dest_dir = beside_run ? (fs::path(out_dir) / "simulate").string() : out_dir;
+  OutputGuard guard;
+  guard.reads(json.string(), "the MDP this command reads");
+  guard.reads(scenario_path, "the scenario this command reads");
+  for (const std::string& file : schedule_files) guard.reads(file, "a schedule this command reads (--schedule)");
+  if (held_out) guard.reads((fs::path(out_dir) / kHeldOutMdpFile).string(), "the held-out MDP this command reads");
+  guard.check_directory(dest_dir, vm.count("output") ? "-o" : "OUT", {"validation.json", "validation.csv", "trajectories/"});
   // OUT is locked while it is read, DIR (if another) while its new files are staged, then moved in
   // together (docs/reliability.md).
   std::optional<StagedDirectory> out_lock;

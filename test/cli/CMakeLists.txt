@@ -1,3 +1,6 @@
 tradeoff_test(cli_abstract_test cli_abstract_test.cpp tradeoff_abstraction)
 tradeoff_test(cli_held_out_test held_out_test.cpp tradeoff_solver tradeoff_abstraction nlohmann_json::nlohmann_json)
 tradeoff_test(cli_terminal_output_test terminal_output_test.cpp)
+add_dependencies(cli_terminal_output_test tradeoff)
+tradeoff_test(cli_output_paths_test output_paths_test.cpp)
+add_dependencies(cli_output_paths_test tradeoff)

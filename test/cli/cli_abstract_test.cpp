@@ -60,7 +60,10 @@ TEST_F(CliAbstract, RefusesToReuseAnOutputDirectoryOfAnotherScenario) {
   const auto out = (dir_ / "out").string();
   ASSERT_EQ(run_cli({"abstract", tiny_, "-o", out, "--particles", "50"}, dir_.string()).exit_code, 0);
   const auto other = (dir_ / "other.yaml").string();
-  std::ofstream(other) << testing::slurp(tiny_) << "\n# changed\n";
+  // Another scenario: another name (the same name edited is the same scenario, accepted).
+  std::string text = testing::slurp(tiny_);
+  text.replace(text.find("name: tiny"), 10, "name: other");
+  std::ofstream(other) << text;
   auto r = run_cli({"abstract", other, "-o", out, "--particles", "50"}, dir_.string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--force"), std::string::npos) << r.err;

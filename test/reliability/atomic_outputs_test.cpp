@@ -149,9 +149,11 @@ TEST(OutputDirectory, ReusedForTheSameScenarioOnly) {
   EXPECT_EQ(run_cli({"abstract", kTiny, "-o", out, "-N", "100", "-q"}, scratch.path()).exit_code, 0);
   EXPECT_EQ(contents(out), first);
 
-  // Another scenario (one byte differs, so does its hash): refused, nothing touched.
+  // Another scenario (another name, so another hash): refused, nothing touched.
   {
-    std::ofstream(other) << slurp(kTiny) << "# another design\n";
+    std::string text = slurp(kTiny);
+    text.replace(text.find("name: tiny"), 10, "name: other");
+    std::ofstream(other) << text;
   }
   const testing::CliResult refused =
       run_cli({"abstract", other, "-o", out, "-N", "100", "-q"}, scratch.path());
@@ -166,6 +168,63 @@ TEST(OutputDirectory, ReusedForTheSameScenarioOnly) {
   EXPECT_NE(slurp(out + "/scenario.hash"), first.at("scenario.hash"));
   for (const std::string& name : list_tree(out))
     EXPECT_EQ(name.find(".tmp."), std::string::npos) << name;
+}
+
+// The same scenario edited (its name kept) reuses its OUT without --force, as a Makefile that
+// depends on the scenario file needs, and the new MDP replaces every output derived from the old
+// one: no front, schedule, validation or report is left beside it. A file the tool did not
+// write stays.
+TEST(OutputDirectory, AnEditedScenarioReplacesEverythingDerivedFromTheOldMdp) {
+  ScratchDir scratch;
+  const std::string out = scratch / "out", edited = scratch / "tiny.yaml";
+  ASSERT_EQ(run_cli({"run", kTiny, "-o", out, "-N", "100", "-R", "20", "-q", "--no-figures", "--held-out"},
+                    scratch.path())
+                .exit_code,
+            0);
+  ASSERT_EQ(run_cli({"schedule", out, "--vertex", "1"}, scratch.path()).exit_code, 0);
+  ASSERT_EQ(run_cli({"simulate", out, "--schedule", out + "/schedule.csv", "-R", "10", "-q"}, scratch.path()).exit_code,
+            0);
+  std::ofstream(out + "/notes.txt") << "mine\n";
+  for (const char* f : {"pareto.json", "schedule.csv", "schedules", "validation.json", "trajectories", "report.md",
+                        "mdp-held-out.json", "simulate", "design_points.csv"})
+    ASSERT_TRUE(std::filesystem::exists(out + "/" + f)) << f;
+  {
+    std::string text = slurp(kTiny);
+    text.replace(text.find("sigma_w: 0.01"), 13, "sigma_w: 0.02");
+    std::ofstream(edited) << text;
+  }
+  const auto r = run_cli({"abstract", edited, "-o", out, "-N", "100", "-q"}, scratch.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* f : {"pareto.json", "pareto.csv", "schedule.csv", "schedules", "validation.json", "validation.csv",
+                        "trajectories", "report.md", "mdp-held-out.json", "simulate", "design_points.csv"})
+    EXPECT_FALSE(std::filesystem::exists(out + "/" + f)) << f << " was left beside the new MDP";
+  for (const char* f : {"mdp.json", "model.prism", "scenario.yaml", "scenario.hash", "notes.txt"})
+    EXPECT_TRUE(std::filesystem::exists(out + "/" + f)) << f;
+  EXPECT_EQ(slurp(out + "/scenario.yaml"), slurp(edited));
+  // simulate finds the scenario abstract copied in.
+  ASSERT_EQ(run_cli({"schedule", out, "--sigma", "off"}, scratch.path()).exit_code, 0);
+  const auto s = run_cli({"simulate", out, "--schedule", out + "/schedule.csv", "-R", "10", "-q"}, scratch.path());
+  EXPECT_EQ(s.exit_code, 0) << s.err;
+  EXPECT_TRUE(std::filesystem::exists(out + "/validation.json"));
+}
+
+// A commit cut short after its files were staged (SIGKILL while moving in) still removes what
+// the new output set replaces, when the next command finishes moving it in.
+TEST(OutputDirectory, ACutShortReplacementIsFinishedByTheNextCommand) {
+  ScratchDir scratch;
+  const std::string out = scratch / "out";
+  std::filesystem::create_directories(out + "/.partial-999999");
+  std::ofstream(out + "/pareto.json") << "old front\n";
+  std::ofstream(out + "/mdp.json.old") << "x\n";
+  std::ofstream(out + "/.partial-999999/mdp.json") << "new\n";
+  std::ofstream(out + "/.partial-999999/.replaces") << "pareto.json\nmdp.json\n";
+  std::ofstream(out + "/.partial-999999/.complete");
+  const auto r = run_cli({"pareto", out, "-q"}, scratch.path());  // locks OUT first
+  (void)r;  // it fails on the made-up mdp.json; what matters is what it moved in first
+  EXPECT_EQ(slurp(out + "/mdp.json"), "new\n");
+  EXPECT_FALSE(std::filesystem::exists(out + "/pareto.json"));
+  EXPECT_TRUE(std::filesystem::exists(out + "/mdp.json.old"));
+  EXPECT_FALSE(std::filesystem::exists(out + "/.partial-999999"));
 }
 
 // SIGKILL runs no handler: the staging folder of the killed `run` stays, but OUT's files are the
@@ -234,6 +293,34 @@ TEST(ConcurrentWriters, TheSecondIsRefusedAndTheFirstCompletes) {
     EXPECT_EQ(name.find(".partial-"), std::string::npos) << name;
     EXPECT_EQ(name.find(".tmp."), std::string::npos) << name;
   }
+}
+
+// With --wait-lock (or TRADEOFF_WAIT_LOCK) the second waits for the first and then does its own
+// work, as `make -j2` needs when two targets write one OUT; --wait-lock-timeout gives up, exit 6.
+TEST(ConcurrentWriters, TheSecondWaitsForTheFirstWhenAsked) {
+  ScratchDir scratch;
+  const std::string out = scratch / "out";
+  ASSERT_EQ(run_cli({"abstract", kTiny, "-o", out, "-N", "100", "-q"}, scratch.path()).exit_code, 0);
+  const pid_t holder = spawn({"abstract", kTiny, "-o", out, "-N", "8000", "-j", "1"});
+  ASSERT_TRUE(wait_for_file(staging(out, holder) + "/scenario.hash")) << "the holder never started";
+  const auto gave_up = run_cli({"pareto", out, "-q", "--wait-lock-timeout", "0.3"}, scratch.path());
+  EXPECT_EQ(gave_up.exit_code, 6) << gave_up.err;
+  EXPECT_NE(gave_up.err.find("waited"), std::string::npos) << gave_up.err;
+  const auto waited = run_cli({"pareto", out, "-q", "--wait-lock"}, scratch.path());
+  EXPECT_EQ(waited.exit_code, 0) << waited.err;
+  // It ran after the holder had committed: its front is of the holder's 8000-particle MDP.
+  EXPECT_EQ(wait_exit(holder, 50000), 0);
+  EXPECT_TRUE(std::filesystem::exists(out + "/pareto.json"));
+  EXPECT_NE(slurp(out + "/mdp.json").find("\"particles\": 8000"), std::string::npos);
+  EXPECT_LT(std::filesystem::last_write_time(out + "/mdp.json"), std::filesystem::last_write_time(out + "/pareto.json"));
+  // The environment variable does the same.
+  const pid_t again = spawn({"abstract", kTiny, "-o", out, "-N", "8000", "-j", "1", "-q"});
+  ASSERT_TRUE(wait_for_file(staging(out, again) + "/scenario.hash"));
+  ::setenv("TRADEOFF_WAIT_LOCK", "forever", 1);
+  const auto env = run_cli({"pareto", out, "-q"}, scratch.path());
+  ::unsetenv("TRADEOFF_WAIT_LOCK");
+  EXPECT_EQ(env.exit_code, 0) << env.err;
+  EXPECT_EQ(wait_exit(again, 50000), 0);
 }
 
 // `pareto`, `simulate`, `export` and `schedule` add files to an OUT that holds a run: they are staged and
