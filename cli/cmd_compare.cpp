@@ -83,16 +83,19 @@ int run_compare(const std::vector<std::string>& args) {
   if (!no_figures) {
     std::vector<Objective> objs = front_a.objectives;
     for (const char* fmt : {"svg", "png"}) {
+      // gnuplot runs in figures/ with relative names: DIR's path never reaches its parser.
       const fs::path fig = fs::absolute(out / "figures");
+      const std::string made = std::string("compare_fronts.") + fmt;
       const GnuplotResult r = run_gnuplot(
           (fs::path(gnuplot_scripts_dir()) / "compare_fronts.gp").string(),
-          {"fronta=" + gnuplot_quote((fig / "front_a.dat").string()), "frontb=" + gnuplot_quote((fig / "front_b.dat").string()),
-           "namea=" + gnuplot_quote(c.name_a), "nameb=" + gnuplot_quote(c.name_b),
-           "out=" + gnuplot_quote(std::string("compare_fronts.") + fmt), std::string("fmt='") + fmt + "'",
+          {"fronta='front_a.dat'", "frontb='front_b.dat'", "namea=" + gnuplot_quote(c.name_a),
+           "nameb=" + gnuplot_quote(c.name_b), "out=" + gnuplot_quote(made), std::string("fmt='") + fmt + "'",
            "cols=" + gnuplot_quote(front_columns(objs)), "names=" + gnuplot_quote(front_names(objs))},
-          fig.string(), (fig / "gnuplot.log").string());
+          fig.string(), (fig / "gnuplot.log").string(), {made});
       if (!r.ok) {
-        std::cerr << "note: " << r.message << "\n";
+        std::cerr << "note: figures/" << made << " not made: " << r.message;
+        if (r.ran) std::cerr << " (log: " << one_line_text((fs::path(out_dir) / "figures" / "gnuplot.log").string()) << ")";
+        std::cerr << "\n";
         break;
       }
     }

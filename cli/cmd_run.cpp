@@ -176,10 +176,9 @@ int run_run(const std::vector<std::string>& args) {
   // 4. Figures and the report.
   FigureSet figures;
   if (no_figures) {
-    write_workspace_data(sc, (out / "figures").string());
-    write_front_data(design.report, (out / "figures").string());
+    write_run_figure_data(sc, design.report, results, (out / "figures").string());
   } else {
-    figures = make_run_figures(sc, design.report, results, out.string());
+    figures = make_run_figures(sc, design.report, results, out.string(), out_dir);
   }
   RunReportInput in;
   in.scenario = &sc;
@@ -188,6 +187,8 @@ int run_run(const std::vector<std::string>& args) {
   in.validation = &results;
   for (const std::string& f : figures.files)
     if (f.size() > 4 && f.substr(f.size() - 4) == ".svg") in.figures.push_back(f);
+  for (const std::string& f : figures.missing)
+    if (f.size() > 4 && f.substr(f.size() - 4) == ".svg") in.missing_figures.push_back(f);
   write_file_atomically((out / "report.md").string(), run_report_markdown(in));
   staged.commit();
 

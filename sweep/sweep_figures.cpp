@@ -7,6 +7,7 @@
 #include <map>
 
 #include "common/atomic_file.h"
+#include "common/one_line_text.h"
 #include "validation/design_comparison.h"
 #include "validation/figures.h"
 
@@ -34,18 +35,23 @@ std::string terminal_lines(int w, int h) {
       w, h);
 }
 
-// Runs `script` for both formats; records the figures or why they are missing.
-void render(const std::string& dir, const std::string& stem, SweepFigures& figs) {
+// Runs `script` for both formats; records the figures or why they are missing. gnuplot runs in
+// `dir` and the scripts name their data files relatively: OUT's path never reaches its parser.
+// A failed format's log stays beside the figures; the note names it where it will be, below
+// `shown_dir` (OUT/figures once the staged files are moved in).
+void render(const std::string& dir, const std::string& shown_dir, const std::string& stem, SweepFigures& figs) {
   for (const char* ext : {"svg", "png"}) {
+    const std::string made = stem + "." + ext, log = made + ".log";
     const GnuplotResult r = run_gnuplot((fs::path(dir) / (stem + ".gp")).string(),
-                                        {fmt::format("fmt='{}'", ext), "out=" + gnuplot_quote(stem + "." + ext)}, dir,
-                                        (fs::path(dir) / (stem + "." + ext + ".log")).string());
+                                        {fmt::format("fmt='{}'", ext), "out=" + gnuplot_quote(made)}, dir,
+                                        (fs::path(dir) / log).string(), {made});
     if (r.ok) {
-      figs.files.push_back("figures/" + stem + "." + ext);
+      figs.files.push_back("figures/" + made);
       std::error_code ec;
-      fs::remove(fs::path(dir) / (stem + "." + ext + ".log"), ec);
+      fs::remove(fs::path(dir) / log, ec);
     } else {
-      figs.notes.push_back(r.message);
+      figs.notes.push_back("figures/" + made + " not made: " + r.message +
+                           (r.ran ? " (log: " + one_line_text((fs::path(shown_dir) / log).string()) + ")" : ""));
       if (!r.ran) return;
     }
   }
@@ -65,7 +71,8 @@ std::string series_name(const SweepPlan& plan, const Design& d, std::size_t axis
   return name;
 }
 
-void energy_by_axis(const SweepSummary& s, std::size_t axis, const std::string& dir, SweepFigures& figs) {
+void energy_by_axis(const SweepSummary& s, std::size_t axis, const std::string& dir, const std::string& out_dir,
+                    SweepFigures& figs) {
   const SweepPlan& plan = *s.plan;
   const bool numeric = plan.parameter_numeric[axis];
   // The axis's values in plan order (its x positions), and one series per combination of the rest.
@@ -124,7 +131,7 @@ void energy_by_axis(const SweepSummary& s, std::size_t axis, const std::string& 
                         gnuplot_quote(series_names[k].empty() ? "designs" : series_names[k]));
   gp += plot + "\n";
   write_file_atomically((fs::path(dir) / (stem + ".gp")).string(), gp);
-  render(dir, stem, figs);
+  render(dir, (fs::path(out_dir) / "figures").string(), stem, figs);
 }
 
 void fronts_overlaid(const SweepSummary& s, const std::string& dir, const std::string& out_dir, std::size_t max_memory,
@@ -162,7 +169,7 @@ void fronts_overlaid(const SweepSummary& s, const std::string& dir, const std::s
                       k + 1, gnuplot_quote(names[k]));
   gp += "\n";
   write_file_atomically((fs::path(dir) / "fronts.gp").string(), gp);
-  render(dir, "fronts", figs);
+  render(dir, (fs::path(out_dir) / "figures").string(), "fronts", figs);
 }
 
 }  // namespace
@@ -172,7 +179,7 @@ SweepFigures make_sweep_figures(const SweepSummary& s, const std::string& dir, c
   SweepFigures figs;
   fs::create_directories(dir);
   if (!gnuplot_available()) figs.notes.push_back("gnuplot not found in PATH: figures skipped (data files are in figures/)");
-  for (std::size_t a = 0; a < s.plan->parameter_names.size(); ++a) energy_by_axis(s, a, dir, figs);
+  for (std::size_t a = 0; a < s.plan->parameter_names.size(); ++a) energy_by_axis(s, a, dir, out_dir, figs);
   fronts_overlaid(s, dir, out_dir, max_memory_bytes, figs);
   return figs;
 }

@@ -175,6 +175,8 @@ ValidationResult run_monte_carlo(const Scenario& sc, const SimulationSetup& setu
     el[r] = o.energy_loc_j(sc);
     d[r] = o.duration_s(sc);
   }
+  res.trajectory_collided.resize(recorded);
+  for (std::size_t r = 0; r < recorded; ++r) res.trajectory_collided[r] = outcomes[r].collided ? 1 : 0;
   res.p_targ = wilson_interval(res.targ_count, R);
   res.p_coll = wilson_interval(res.coll_count, R);
   res.energy_j = mean_of(e);

@@ -51,6 +51,9 @@ struct ValidationResult {
   std::uint64_t targ_count = 0, coll_count = 0, timeouts = 0;
   Interval p_targ, p_coll, energy_j, energy_loc_j, duration_s;  // simulated, with 95% intervals
   std::vector<std::vector<TrajectoryPoint>> trajectories;
+  // Per recorded run, 1 if it ended in a collision; its last trajectory point is then the first
+  // position found in an obstacle or outside the workspace (the workspace figures mark it).
+  std::vector<std::uint8_t> trajectory_collided;
 
   const Interval& simulated(Objective o) const;
   // Objectives (all five) whose prediction lies outside the simulated 95% interval.

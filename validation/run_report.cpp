@@ -179,9 +179,12 @@ std::string run_report_markdown(const RunReportInput& in) {
     s += fmt::format("\n{}; {} on-law timeout(s) in the runs.\n", verdict_line(*in.validation), timeouts);
   }
   s += robust_section(d, in.validation);
-  if (!in.figures.empty()) {
+  if (!in.figures.empty() || !in.missing_figures.empty()) {
     s += "\n## Figures\n\n";
     for (const std::string& f : in.figures) s += fmt::format("- [{}]({})\n", f, f);
+    // Named, not linked: gnuplot's reason is in figures/gnuplot.log and was printed on stderr.
+    for (const std::string& f : in.missing_figures)
+      s += fmt::format("- {} was not made: gnuplot failed (figures/gnuplot.log)\n", f);
   }
   s += "\n## Files\n\nSee docs/outputs.md for every file in this directory.\n";
   return s;

@@ -20,6 +20,7 @@ struct RunReportInput {
   const DesignAnalysis* design = nullptr;
   const std::vector<ValidationResult>* validation = nullptr;
   std::vector<std::string> figures;  // paths relative to OUT
+  std::vector<std::string> missing_figures;  // figures gnuplot failed to make, relative to OUT
   double hardware_min_p_targ = 0.95;
 };
 

@@ -211,6 +211,19 @@ void write_trajectory_data(const ValidationResult& result, std::ostream& out) {
   }
 }
 
+std::size_t write_collision_data(const ValidationResult& result, std::ostream& out) {
+  out << "# where the sample closed-loop runs of schedule " << one_line_text(result.name)
+      << " collided (the last point of the run in its trajectory file): x_m y_m run\n";
+  std::size_t rows = 0;
+  for (std::size_t r = 0; r < result.trajectories.size() && r < result.trajectory_collided.size(); ++r) {
+    if (!result.trajectory_collided[r] || result.trajectories[r].empty()) continue;
+    const TrajectoryPoint& p = result.trajectories[r].back();
+    out << fmt::format("{:.5f} {:.5f} {}\n", p.x_m, p.y_m, r);
+    ++rows;
+  }
+  return rows;
+}
+
 }  // namespace tradeoff
 
 #include <filesystem>

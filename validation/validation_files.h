@@ -26,6 +26,10 @@ std::string validation_table(const std::vector<ValidationResult>& results);
 // gnuplot data of the recorded runs: "time_s x_m y_m status" (status 0 off, 1 booting, 2 on),
 // one block per run separated by two blank lines (gnuplot's `index`), with a comment header.
 void write_trajectory_data(const ValidationResult& result, std::ostream& out);
+// gnuplot data of where the recorded runs collided: "x_m y_m run", one row per recorded run that
+// ended in a collision (its last point in write_trajectory_data, same precision), in run order.
+// Returns the number of rows.
+std::size_t write_collision_data(const ValidationResult& result, std::ostream& out);
 
 // Number formatting shared by the tables: probabilities with 4 decimals, energies and
 // durations with 1 (as in the paper's tables).

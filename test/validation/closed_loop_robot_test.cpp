@@ -349,5 +349,56 @@ TEST(ClosedLoopRobot, RecordsTrajectoriesWithTheLocalizationStatus) {
   EXPECT_LE(out.steps_boot, static_cast<std::uint64_t>(setup.boot_steps));
 }
 
+// The workspace figures mark where the recorded runs collided: a run's flag says whether it
+// collided, and its last recorded point is where (the first position the collision check
+// refuses). Without noise the wall-ahead robot is inside the wall after its first step, at
+// x = 1.0 + 1 m/s x 0.03125 s; sigma_off on the noise-free fixture never collides.
+TEST(MonteCarlo, MarksTheRecordedRunsThatCollidedAtTheirLastPoint) {
+  MonteCarloOptions mc;
+  mc.runs = 5;
+  mc.recorded_runs = 3;
+  {
+    Scenario sc = load_scenario_text(wall_ahead_yaml(), "wall-ahead.yaml");
+    sc.sigma_w = 0.0;
+    sc.odometry.sigma = 0.0;
+    sc.localization.sigma = 0.0;
+    const SimulationSetup setup(sc);
+    const TriangularMdp mdp = build_mdp(sc, quiet_build());
+    const ValidationResult r = run_monte_carlo(sc, setup, reference(mdp, false), ObjectiveValues{}, mc);
+    ASSERT_EQ(r.trajectories.size(), 3u);
+    EXPECT_EQ(r.trajectory_collided, (std::vector<std::uint8_t>{1, 1, 1}));
+    for (const auto& t : r.trajectories) {
+      EXPECT_EQ(t.back().x_m, 1.03125);
+      EXPECT_EQ(t.back().y_m, 1.0);
+    }
+  }
+  {
+    const Scenario sc = noiseless();
+    const SimulationSetup setup(sc);
+    const TriangularMdp mdp = build_mdp(sc, quiet_build());
+    const ValidationResult r = run_monte_carlo(sc, setup, reference(mdp, false), ObjectiveValues{}, mc);
+    EXPECT_EQ(r.trajectory_collided, (std::vector<std::uint8_t>{0, 0, 0}));
+  }
+  // With noise some runs collide and some do not: the flag agrees with the collision check at
+  // the run's last point, run by run.
+  const Scenario sc = load_scenario_text(
+      scenario_yaml({{"sigma_w", "0.08"}, {"abstraction", "{particles: 50, seed: 1}"}}), "fixture.yaml");
+  const SimulationSetup setup(sc);
+  const TriangularMdp mdp = build_mdp(sc, quiet_build());
+  mc.runs = 200;
+  mc.recorded_runs = 200;
+  const ValidationResult r = run_monte_carlo(sc, setup, reference(mdp, false), ObjectiveValues{}, mc);
+  ASSERT_EQ(r.trajectory_collided.size(), 200u);
+  std::size_t collided = 0;
+  for (std::size_t k = 0; k < r.trajectories.size(); ++k) {
+    const TrajectoryPoint& last = r.trajectories[k].back();
+    EXPECT_EQ(r.trajectory_collided[k] != 0, setup.collision.collides(last.x_m, last.y_m)) << "run " << k;
+    collided += r.trajectory_collided[k];
+  }
+  EXPECT_EQ(collided, r.coll_count);  // every run is recorded here
+  EXPECT_GT(collided, 0u);
+  EXPECT_LT(collided, 200u);
+}
+
 }  // namespace
 }  // namespace tradeoff
