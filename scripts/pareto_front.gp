@@ -49,7 +49,7 @@ reset
 pairs = n * (n - 1) / 2
 rows = pairs > 3 ? 2 : 1
 columns = pairs > 3 ? 3 : pairs
-width = columns == 1 ? 600 : 1200
+width = columns == 1 ? 700 : 1200
 height = rows == 1 ? 560 : 960
 if (fmt eq 'png') { set terminal pngcairo size width,height font ',10' } else { set terminal svg size width,height font 'sans,10' }
 
@@ -80,7 +80,7 @@ set output out.'_projections'.ext
 set key off
 set grid
 set bars small
-set multiplot layout rows, columns title title.' — projections of the Pareto vertices (red circle: sigma_on, blue square: sigma_off; bars: 95% intervals, prediction +- 1.96 SE)' noenhanced
+set multiplot layout rows, columns title title.' — projections of the Pareto vertices'."\n".'red circle: sigma_on, blue square: sigma_off; bars: 95% intervals (prediction +- 1.96 SE)' noenhanced
 do for [a = 1:n-1] {
   do for [b = a+1:n] {
     set xlabel name(b) noenhanced
