@@ -67,12 +67,14 @@ std::string last_log_line(const std::string& log_path) {
   return one_line_text(last);
 }
 
-// gnuplot only warns when a data file cannot be opened, and draws the figure without it.
-bool log_reports_unreadable_file(const std::string& log_path) {
+// gnuplot only warns when a data file cannot be opened, and draws the figure without it: the
+// first such warning, made one line, or "" if there is none.
+std::string unreadable_file_warning(const std::string& log_path) {
   std::ifstream in(log_path, std::ios::binary);
   for (std::string line; std::getline(in, line);)
-    if (line.find("Cannot find or open file") != std::string::npos) return true;
-  return false;
+    if (line.find("Cannot find or open file") != std::string::npos)
+      return one_line_text(line.size() > 300 ? line.substr(0, 300) + "..." : line);
+  return "";
 }
 
 void write_polygon(std::string& s, const Polygon& poly) {
@@ -176,8 +178,8 @@ GnuplotResult run_gnuplot(const std::string& script, const std::vector<std::stri
                   (WIFEXITED(status) ? fmt::format(" (exit status {})", WEXITSTATUS(status))
                                      : fmt::format(" (signal {})", WIFSIGNALED(status) ? WTERMSIG(status) : 0)) +
                   ": " + last_log_line(log_abs);
-  } else if (log_reports_unreadable_file(log_abs)) {
-    res.message = "gnuplot could not read a data file of " + script_name + ": " + last_log_line(log_abs);
+  } else if (const std::string warning = unreadable_file_warning(log_abs); !warning.empty()) {
+    res.message = "gnuplot could not read a data file of " + script_name + ": " + warning;
   } else {
     for (const std::string& o : outputs)
       if (!figure_file_complete((fs::path(working_dir) / o).string())) {
