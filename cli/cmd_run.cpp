@@ -195,10 +195,9 @@ int run_run(const std::vector<std::string>& args) {
   // 4. Figures and the report.
   FigureSet figures;
   if (no_figures) {
-    write_workspace_data(sc, (out / "figures").string());
-    write_front_data(design.report, (out / "figures").string());
+    write_run_figure_data(sc, design.report, results, (out / "figures").string());
   } else {
-    figures = make_run_figures(sc, design.report, results, out.string());
+    figures = make_run_figures(sc, design.report, results, out.string(), out_dir);
   }
   RunReportInput in;
   in.scenario = &sc;
@@ -208,6 +207,8 @@ int run_run(const std::vector<std::string>& args) {
   in.warnings = warnings;
   for (const std::string& f : figures.files)
     if (f.size() > 4 && f.substr(f.size() - 4) == ".svg") in.figures.push_back(f);
+  for (const std::string& f : figures.missing)
+    if (f.size() > 4 && f.substr(f.size() - 4) == ".svg") in.missing_figures.push_back(f);
   write_file_atomically((out / "report.md").string(), run_report_markdown(in));
   staged.commit();
 
@@ -230,6 +231,7 @@ int run_run(const std::vector<std::string>& args) {
                              bad.empty() ? "" : fmt::format("  [{} inconsistent]", bad.size()));
   }
   for (const std::string& note : figures.notes) console.note(note);
+  for (const std::string& w : figures.warnings) console.warning(w);
   console.result() << verdict_line(results) << "\n";
   console.out() << fmt::format("time: abstraction {:.2f} s, front + schedules {:.2f} s, validation {:.2f} s, total {:.2f} s\n",
                            t_abstract, t_solve, t_validate, seconds_since(start));

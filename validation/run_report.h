@@ -21,6 +21,7 @@ struct RunReportInput {
   const std::vector<ValidationResult>* validation = nullptr;
   std::vector<std::string> figures;  // paths relative to OUT
   std::vector<std::string> warnings;  // what the command warned about on stderr, repeated near the top
+  std::vector<std::string> missing_figures;  // figures gnuplot failed to make, relative to OUT
   double hardware_min_p_targ = 0.95;
 };
 

@@ -59,7 +59,7 @@ class RunCommand : public ::testing::Test {
     dir_ = (fs::temp_directory_path() / fmt::format("tradeoff-run-command-test-{}", ::getpid())).string();
     fs::remove_all(dir_);
     if (!fs::exists(TRADEOFF_BINARY)) return;
-    output_ = run_tool(fmt::format("run {}/scenarios/tiny.yaml -o {} --particles 400 --runs 300 -j 2 -q",
+    output_ = run_tool(fmt::format("run {}/scenarios/tiny.yaml -o {} --particles 400 --runs 300 -j 2",
                                    TRADEOFF_SOURCE_DIR, dir_),
                        &status_);
   }
