@@ -70,6 +70,7 @@ class ColumnGeneration {
       for (std::size_t k = 0; k < nc; ++k)
         result.best_alone.push_back(q_.constraints[k].relation == Relation::at_most ? lo_[k] : hi_[k]);
       result.relaxation = s.t;
+      result.relaxed = relaxed_constraints(q_.constraints, s.t, scale_);
       result.closest_policy = mix(s.lambda);
       result.closest_values = evaluate_policy(mdp_, result.closest_policy);
       std::ostringstream msg;

@@ -165,7 +165,60 @@ void set_constraint_row(glp_prob* lp, int row, const Constraint& c, double scale
     glp_set_row_bnds(lp, row, GLP_LO, b, 0.0);
 }
 
+// Objectives in the order the closest point settles them, each with its better direction: the
+// optimized one, the constrained ones, then the further ones asked for (each once).
+std::vector<std::pair<Objective, bool>> settling_order(const Query& q) {
+  std::vector<std::pair<Objective, bool>> order;
+  auto add = [&](Objective o, bool maximize) {
+    for (const auto& [p, m] : order)
+      if (p == o) return;
+    order.emplace_back(o, maximize);
+  };
+  if (q.optimize) add(*q.optimize, q.maximize);
+  for (const Constraint& c : q.constraints) add(c.objective, c.relation == Relation::at_least);
+  for (Objective o : q.closest_not_dominated_in) add(o, is_maximized(o));
+  return order;
+}
+
+// The least relaxation only fixes how far the constraints move; GLPK then returns any schedule
+// of that relaxed set, possibly one that costs more than another with the same probabilities.
+// Optimizing each objective in turn, keeping the ones before at their optimum, gives the
+// lexicographic optimum, which no point of the relaxed set dominates in those objectives; a
+// point dominating it there would meet the relaxed constraints too, so none exists at all.
+void settle_closest(const TriangularMdp& mdp, const Query& query, QueryResult& r) {
+  const CompiledMdp m(mdp);
+  Query stage;
+  stage.constraints = r.relaxed;
+  for (const auto& [o, maximize] : settling_order(query)) {
+    stage.optimize = o;
+    stage.maximize = maximize;
+    const QueryResult s = mdp.choice_count() > kOccupationLpMaxChoices ? solve_query_by_columns(mdp, stage)
+                                                                       : solve_query_by_occupation(mdp, stage);
+    // The relaxed set is not empty, so only rounding can make a stage infeasible: keep the last.
+    if (s.status != QueryStatus::optimal) break;
+    r.closest_policy = s.policy;
+    r.closest_values = s.values;
+    const auto [lo, hi] = objective_extremes(m, o);
+    const double slack = 1e-9 * (hi - lo > 0.0 ? hi - lo : std::max(1.0, std::abs(lo)));
+    const double v = s.values.get(o);
+    stage.constraints.push_back(maximize ? Constraint{o, Relation::at_least, v - slack}
+                                         : Constraint{o, Relation::at_most, v + slack});
+  }
+}
+
 }  // namespace
+
+std::vector<Constraint> relaxed_constraints(const std::vector<Constraint>& constraints, double relaxation,
+                                            const std::vector<double>& scale) {
+  std::vector<Constraint> out = constraints;
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    // A hair beyond the relaxation, so that the least relaxation's own schedules meet them
+    // despite GLPK's rounding.
+    const double shift = (relaxation + 1e-9) * scale[k];
+    out[k].bound += out[k].relation == Relation::at_most ? shift : -shift;
+  }
+  return out;
+}
 
 std::vector<Constraint> parse_constraints(const std::string& text, const std::string& source,
                                           const std::string& field) {
@@ -228,8 +281,10 @@ Query achievability_query(const std::vector<Objective>& objectives, const Object
 const char* query_status_name(QueryStatus s) { return s == QueryStatus::optimal ? "optimal" : "infeasible"; }
 
 QueryResult solve_query(const TriangularMdp& mdp, const Query& query) {
-  if (mdp.choice_count() > kOccupationLpMaxChoices) return solve_query_by_columns(mdp, query);
-  return solve_query_by_occupation(mdp, query);
+  QueryResult r = mdp.choice_count() > kOccupationLpMaxChoices ? solve_query_by_columns(mdp, query)
+                                                               : solve_query_by_occupation(mdp, query);
+  if (r.status == QueryStatus::infeasible) settle_closest(mdp, query, r);
+  return r;
 }
 
 QueryResult solve_query_by_occupation(const TriangularMdp& mdp, const Query& query) {
@@ -300,6 +355,7 @@ QueryResult solve_query_by_occupation(const TriangularMdp& mdp, const Query& que
   glp_set_obj_coef(relax.lp(), t_col, 1.0);
   if (!relax.solve()) throw std::runtime_error("GLPK: the relaxed query LP is infeasible (a bug)");
   result.relaxation = glp_get_col_prim(relax.lp(), t_col);
+  result.relaxed = relaxed_constraints(query.constraints, result.relaxation, scale);
   const std::vector<double> prob = probabilities_from_occupation(m, relax.occupation());
   result.closest_values = evaluate_randomized(m, prob);
   result.closest_policy = policy_from_compiled(m, mdp, prob);

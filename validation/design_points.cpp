@@ -36,7 +36,8 @@ DesignPoint from_query(const TriangularMdp& mdp, const IntervalMdp* imdp, std::s
   if (r.status == QueryStatus::optimal) return from_policy(mdp, imdp, std::move(name), what, r.policy);
   DesignPoint p = from_policy(mdp, imdp, std::move(name),
                               what + fmt::format(" — infeasible; the closest achievable point (every "
-                                                 "constraint relaxed by {:.4g} of its range)",
+                                                 "constraint relaxed by {:.4g} of its range; the least "
+                                                 "E_energy there, and no schedule dominates it)",
                                                  r.relaxation),
                               r.closest_policy);
   p.feasible = false;
@@ -67,6 +68,7 @@ DesignAnalysis compute_design_points(const TriangularMdp& mdp, const std::vector
     q.optimize = Objective::e_energy;
     q.constraints = {{Objective::p_targ, Relation::at_least, on.p_targ - 1e-9},
                      {Objective::p_coll, Relation::at_most, on.p_coll + 1e-9}};
+    q.closest_not_dominated_in = objectives;
     a.points.push_back(from_query(mdp, imdp, "matched", q,
                                   fmt::format("minimum E_energy with P_targ >= {:.4f} and P_coll <= {:.4f} "
                                               "(sigma_on's)",
@@ -76,6 +78,8 @@ DesignAnalysis compute_design_points(const TriangularMdp& mdp, const std::vector
     Query q;
     q.optimize = Objective::e_energy;
     q.constraints = {{Objective::p_targ, Relation::at_least, options.tradeoff_min_p_targ}};
+    // Infeasible: the closest point is settled on the front, never dominated (solver/query.h).
+    q.closest_not_dominated_in = objectives;
     a.points.push_back(from_query(mdp, imdp, "tradeoff", q,
                                   fmt::format("minimum E_energy with P_targ >= {}", options.tradeoff_min_p_targ)));
   }

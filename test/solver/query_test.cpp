@@ -110,6 +110,49 @@ TEST(Query, InfeasibleGivesStatusAndClosestValues) {
   EXPECT_LE(0.99 - r.closest_values.p_targ, r.relaxation * (0.98 - 0.8) + 1e-9);
 }
 
+// s0 has four ways to go: two reach the target with 0.9 and collide with 0.1, one for 8 J and one
+// for 5 J; one reaches it with 0.9 for 5 J and collides with 0.05 only; one is cheap and poor.
+// P_targ >= 0.97 cannot be met; the closest point is P_targ 0.9, and of those, by hand, the
+// 5 J ones, and of those the one colliding least.
+TriangularMdp same_probabilities_different_costs() {
+  test::GeneralMdpBuilder b;
+  b.add_state();
+  const StateId coll = b.add_state(StateKind::coll);
+  const StateId targ = b.add_state(StateKind::targ);
+  const StateId free = b.add_state(StateKind::free);
+  const StateId sink = b.add_state();
+  b.add_choice(0, Action::on, {{targ, 0.9}, {coll, 0.1}}, 8.0, 0, 1);
+  b.add_choice(0, Action::off, {{targ, 0.9}, {coll, 0.1}}, 5.0, 0, 1);
+  b.add_choice(0, Action::sbo, {{targ, 0.9}, {coll, 0.05}, {free, 0.05}}, 5.0, 0, 1);
+  b.add_choice(0, Action::end, {{targ, 0.5}, {free, 0.5}}, 1.0, 0, 1);
+  for (StateId s : {coll, targ, free}) b.add_choice(s, Action::end, {{sink, 1.0}});
+  b.add_choice(sink, Action::stay, {{sink, 1.0}});
+  return b.build(0);
+}
+
+TEST(Query, InfeasibleClosestPointIsTheCheapestAndNotDominated) {
+  const TriangularMdp mdp = same_probabilities_different_costs();
+  Query q;
+  q.optimize = Objective::e_energy;
+  q.constraints = parse_constraints("P_targ>=0.97", "test", "constraints");
+  const QueryResult r = solve_query(mdp, q);
+  ASSERT_EQ(r.status, QueryStatus::infeasible);
+  EXPECT_NEAR(r.closest_values.p_targ, 0.9, 1e-9);
+  EXPECT_NEAR(r.closest_values.energy_j, 5.0, 1e-8);  // never the 8 J way
+  ASSERT_EQ(r.relaxed.size(), 1u);
+  // Relaxed by the least t in units of P_targ's range over all schedules (0.5 .. 0.9).
+  EXPECT_NEAR(r.relaxed[0].bound, 0.97 - r.relaxation * 0.4, 1e-8);
+  EXPECT_NEAR(r.relaxed[0].bound, 0.9, 1e-8);
+  // Asked to be non-dominated in P_coll too: the 5 J way that collides with 0.05.
+  q.closest_not_dominated_in = kThree;
+  const QueryResult n = solve_query(mdp, q);
+  ASSERT_EQ(n.status, QueryStatus::infeasible);
+  EXPECT_NEAR(n.closest_values.p_targ, 0.9, 1e-9);
+  EXPECT_NEAR(n.closest_values.energy_j, 5.0, 1e-8);
+  EXPECT_NEAR(n.closest_values.p_coll, 0.05, 1e-9);
+  EXPECT_NEAR(n.closest_policy.probability(0, 2), 1.0, 1e-9);
+}
+
 TEST(Query, AchievabilityOfPoints) {
   const TriangularMdp mdp = test::tiny_nm_mdp();
   ObjectiveValues p;

@@ -3,3 +3,4 @@ tradeoff_test(closed_loop_robot_test closed_loop_robot_test.cpp tradeoff_validat
 tradeoff_test(design_comparison_test design_comparison_test.cpp tradeoff_validation)
 tradeoff_test(figures_test figures_test.cpp tradeoff_validation)
 tradeoff_test(run_command_test run_command_test.cpp tradeoff_validation)
+tradeoff_test(design_points_test design_points_test.cpp tradeoff_validation)
