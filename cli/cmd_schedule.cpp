@@ -2,7 +2,9 @@
 // --subject-to C | --mix K:w,... | --sigma on|off`: turns a point of the front (a vertex, a
 // convex combination of vertices, the answer of a constrained query, a reference schedule)
 // into a randomized memoryless schedule, writes OUT/schedule.csv and prints it along the
-// trajectory. An infeasible query prints the closest achievable values and exits with 1.
+// trajectory, with the nearest deterministic vertex beside a randomized one. An infeasible query
+// prints the closest achievable values and exits with 1.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
@@ -24,6 +26,7 @@
 #include "common/staged_directory.h"
 #include "driver/prism_cli_options.h"
 #include "driver/prism_solver.h"
+#include "solver/deterministic_alternative.h"
 #include "solver/mixture.h"
 #include "solver/objective.h"
 #include "solver/pareto_front.h"
@@ -121,6 +124,83 @@ std::vector<std::pair<int, double>> parse_mix(const std::string& text) {
   return out;
 }
 
+// Rounded up to two significant digits: an estimate should not look more precise than it is.
+std::uint64_t round_up_two_digits(double v) {
+  if (!(v > 1.0)) return 1;
+  double step = 1.0;
+  while (v / step >= 100.0) step *= 10.0;
+  return static_cast<std::uint64_t>(std::ceil(v / step) * step);
+}
+
+// Why --robust found nothing and how many particles might change that (docs/uncertainty.md).
+std::string robust_miss_text(const RobustChoice& rc, std::uint64_t particles) {
+  if (rc.nearest_misses.empty()) return "";
+  std::string out = fmt::format("nearest to passing: {}\n", rc.nearest_description);
+  const ConstraintMiss* binding = nullptr;
+  double need = 0.0;
+  for (const ConstraintMiss& m : rc.nearest_misses) {
+    out += fmt::format("  {}: guaranteed {}, estimate {}: {}\n", constraint_text(m.constraint),
+                       plain_decimal(m.guarantee, 6), plain_decimal(m.estimate, 6),
+                       m.miss > 0.0 ? "misses by " + plain_decimal(m.miss, 6) : std::string("met"));
+    const double n = particles_to_meet(static_cast<double>(particles), m.estimate, m.guarantee, m.constraint);
+    if (!binding || n > need) {
+      binding = &m;
+      need = n;
+    }
+  }
+  if (!std::isfinite(rc.particles_needed)) {
+    out += fmt::format("its estimate misses {} itself: more particles move the guarantees towards the estimates,\n"
+                       "  not past them, so no particle count makes it pass; relax the constraints instead\n",
+                       constraint_text(binding->constraint));
+    return out;
+  }
+  const double width = std::abs(binding->guarantee - binding->estimate);
+  const double margin = std::abs(binding->estimate - binding->constraint.bound);
+  out += fmt::format("estimated particles for it to pass: about {} (this MDP has {})\n  a guarantee's distance from "
+                     "its estimate shrinks like 1/sqrt(N): N x (distance / margin)^2 = {} x ({} / {})^2 at {};\n"
+                     "  an estimate only, since the estimates move with the particles too (docs/uncertainty.md)\n",
+                     round_up_two_digits(rc.particles_needed), particles, particles, plain_decimal(width, 6),
+                     plain_decimal(margin, 6), constraint_text(binding->constraint));
+  return out;
+}
+
+int randomized_states(const Schedule& s) {
+  int n = 0;
+  for (int i = 0; i <= s.waypoints(); ++i)
+    for (int j = 0; j <= i; ++j) n += s.is_deterministic(i, j) ? 0 : 1;
+  return n;
+}
+
+// The nearest deterministic schedule beside a randomized query answer (docs/solver.md).
+std::string deterministic_alternative_text(const ParetoFront& front, const Query& q, const ObjectiveValues& chosen,
+                                           const std::string& out_dir) {
+  const auto alt = nearest_deterministic_vertex(front, q);
+  if (!alt) return "";
+  const ObjectiveValues& v = front.vertices[alt->vertex - 1].values;
+  std::vector<Objective> shown;
+  if (q.optimize) shown.push_back(*q.optimize);
+  for (const Constraint& c : q.constraints)
+    if (std::find(shown.begin(), shown.end(), c.objective) == shown.end()) shown.push_back(c.objective);
+  std::string values;
+  for (Objective o : shown)
+    values += fmt::format("{}{} {} against {}", values.empty() ? "" : ", ", objective_name(o),
+                          plain_decimal(v.get(o), 6), plain_decimal(chosen.get(o), 6));
+  std::string out;
+  if (alt->meets_constraints)
+    out = fmt::format("nearest deterministic schedule: Pareto vertex {}, {} that meets every constraint\n",
+                      alt->vertex,
+                      q.optimize ? fmt::format("the vertex with the {} {}", q.maximize ? "highest" : "lowest",
+                                               objective_name(*q.optimize))
+                                 : std::string("the first vertex"));
+  else
+    out = fmt::format("nearest deterministic schedule: none of the {} Pareto vertices meets every constraint (only a "
+                      "randomized schedule does);\n  the nearest is vertex {}, short by {} of a constrained "
+                      "objective's range over the vertices\n",
+                      front.vertices.size(), alt->vertex, plain_decimal(alt->shortfall, 4));
+  return out + fmt::format("  vertex {} against this schedule: {}\n  write it with: tradeoff schedule {} --vertex {}\n",
+                           alt->vertex, values, out_dir, alt->vertex);
+}
+
 int run_schedule(const std::vector<std::string>& args) {
   po::options_description opts("options");
   std::string out_dir, output, minimize, maximize, subject_to, objectives_text, scenario_path, mix, sigma;
@@ -147,7 +227,8 @@ int run_schedule(const std::vector<std::string>& args) {
       ("output,o", po::value(&output), "schedule file (default OUT/schedule.csv)")
       ("robust", po::bool_switch(&robust),
        "with --minimize/--maximize/--subject-to: choose by the robust guarantees (with confidence 1 - beta) "
-       "instead of the estimates; among the vertices, their pairwise mixtures and the robust optima")
+       "instead of the estimates; among the vertices, their pairwise mixtures and the robust optima (when none "
+       "qualifies: by how much the nearest misses, and an estimate of the particles it would need)")
       ("beta", po::value(&beta)->default_value(kDefaultRobustBeta, "0.05"), "the guarantees' confidence is 1 - beta")
       ("held-out", po::bool_switch(&held_out),
        "also evaluate the schedule on OUT/mdp-held-out.json, an independently seeded MDP it was not chosen on")
@@ -197,6 +278,10 @@ int run_schedule(const std::vector<std::string>& args) {
 
   Policy policy;
   std::string what;
+  // What is said beside a randomized schedule: the query it answers (the nearest vertex is
+  // looked up then), or a text known already (--mix, --robust).
+  std::optional<Query> answered;
+  std::string alternative;
   if (vm.count("vertex") || vm.count("mix")) {
     ParetoOptions options;
     const auto objectives = front_objectives(out_dir, objectives_text, scenario_path, &options.tolerance);
@@ -227,6 +312,11 @@ int run_schedule(const std::vector<std::string>& args) {
         throw InputError("command line", 0, "--mix", fmt::format("weights sum to {}, not 1", total));
       policy = mixture_policy(mdp, choices, weights);
       what = "convex combination " + mix;
+      std::string vertices;
+      for (auto [k, w] : parse_mix(mix))
+        if (w > 0.0) vertices += fmt::format("{}{}", vertices.empty() ? "" : ", ", k);
+      alternative = "deterministic schedules it mixes: vertices " + vertices + "\n  write one with: tradeoff schedule " +
+                    out_dir + " --vertex K\n";
     }
   } else if (vm.count("sigma")) {
     if (sigma != "on" && sigma != "off") throw InputError("command line", 0, "--sigma", "expected on or off");
@@ -265,9 +355,19 @@ int run_schedule(const std::vector<std::string>& args) {
                                  plain_decimal(rc.best_reachable.p_targ, 6), plain_decimal(rc.best_reachable.p_coll, 6),
                                  plain_decimal(rc.best_reachable.energy_j, 6),
                                  plain_decimal(rc.best_reachable.duration_s, 6))
-                  << "no schedule written\n";
+                  << robust_miss_text(rc, mdp.particles()) << "no schedule written\n";
         return kCheckFailed;
       }
+      if (rc.best_vertex > 0 && rc.description != fmt::format("vertex {}", rc.best_vertex))
+        alternative = fmt::format("nearest deterministic schedule: vertex {}, the best vertex whose guarantees meet "
+                                  "every constraint\n  with {} confidence: P_targ >= {}, P_coll <= {}, E_energy <= {} J, "
+                                  "E_duration <= {} s\n  write it with: tradeoff schedule {} --vertex {}\n",
+                                  rc.best_vertex, conf, plain_decimal(rc.best_vertex_bound.p_targ, 6),
+                                  plain_decimal(rc.best_vertex_bound.p_coll, 6),
+                                  plain_decimal(rc.best_vertex_bound.energy_j, 6),
+                                  plain_decimal(rc.best_vertex_bound.duration_s, 6), out_dir, rc.best_vertex);
+      else if (rc.best_vertex == 0)
+        alternative = "nearest deterministic schedule: no vertex's guarantees meet every constraint\n";
       std::cout << fmt::format("robust {}: {} of {} candidates\n", asked, rc.description, rc.candidates)
                 << fmt::format("with {} confidence: P_targ >= {}, P_coll <= {}, E_energy <= {} J, E_duration <= {} s\n",
                                conf, plain_decimal(rc.bound.p_targ, 6), plain_decimal(rc.bound.p_coll, 6),
@@ -285,10 +385,17 @@ int run_schedule(const std::vector<std::string>& args) {
         std::cout << fmt::format("PRISM's value {}, its strategy evaluates on our MDP to {}\n",
                                  plain_decimal(pr.prism_value), plain_decimal(pr.evaluated.get(*q.optimize)));
       policy = pr.policy;
+      answered = q;
       what = "PRISM's LP strategy for " + pr.property;
       solver_comment = fmt::format("# solver: {}, -lp; property: {}; PRISM's value: {}\n", pr.solver,
                                    pr.property, plain_decimal(pr.prism_value));
     } else {
+    {
+      // Infeasible: the closest point is settled so that no schedule dominates it on the front's
+      // objectives either (solver/query.h).
+      double tolerance = 0.0;
+      q.closest_not_dominated_in = front_objectives(out_dir, objectives_text, scenario_path, &tolerance);
+    }
     const QueryResult r = solve_query(mdp, q);
     what = q.optimize ? fmt::format("{} {}", q.maximize ? "maximum" : "minimum", objective_name(*q.optimize))
                       : std::string("achievability");
@@ -298,12 +405,16 @@ int run_schedule(const std::vector<std::string>& args) {
     }
     std::cout << what << ": " << r.message << "\n";
     if (r.status == QueryStatus::infeasible) {
-      std::cout << fmt::format("closest achievable (every constraint relaxed by {} of its range):\n",
-                               plain_decimal(r.relaxation, 6))
+      std::string best;
+      if (q.optimize) best = fmt::format("; the {} {} there", q.maximize ? "highest" : "lowest", objective_name(*q.optimize));
+      std::cout << fmt::format("closest achievable (every constraint relaxed by {} of its range{}, and no schedule "
+                               "dominates it):\n",
+                               plain_decimal(r.relaxation, 6), best)
                 << values_text(r.closest_values) << "no schedule written\n";
       return kCheckFailed;
     }
     policy = r.policy;
+    answered = q;
     if (q.optimize)
       std::cout << fmt::format("LP optimum {}, schedule evaluates to {}\n", plain_decimal(r.lp_value),
                                plain_decimal(r.values.get(*q.optimize)));
@@ -316,6 +427,16 @@ int run_schedule(const std::vector<std::string>& args) {
     std::cout << fmt::format("on the held-out MDP (seed {}):\n", held->provenance().seed)
               << prediction_text(predict(*held, schedule)) << "\n";
   std::cout << schedule_trajectory_view(mdp, schedule);
+  if (randomized_states(schedule) > 0) {
+    if (answered) {
+      ParetoOptions options;
+      const auto objectives = front_objectives(out_dir, objectives_text, scenario_path, &options.tolerance);
+      options.threads = resolve_threads(threads);
+      alternative = deterministic_alternative_text(compute_pareto_front(mdp, objectives, options), *answered,
+                                                   evaluate_schedule(mdp, schedule), out_dir);
+    }
+    std::cout << alternative;
+  }
   if (solver_comment.empty()) {
     write_schedule_csv(schedule, written);
   } else {

@@ -38,9 +38,10 @@ std::string schedule_trajectory_view(const TriangularMdp& mdp, const Schedule& s
     }
     const Action a = schedule.likeliest(i, j);
     std::string action = action_name(a);
-    if (!schedule.is_deterministic(i, j)) {
+    const bool drawn = !schedule.is_deterministic(i, j);
+    if (drawn) {
       ++randomized_on_path;
-      action = distribution_text(schedule, i, j) + " (follow " + action_name(a) + ")";
+      action = distribution_text(schedule, i, j);
     }
     std::string what;
     int ni = i + 1, nj = j;
@@ -70,6 +71,7 @@ std::string schedule_trajectory_view(const TriangularMdp& mdp, const Schedule& s
         what = fmt::format("end of the trajectory (last localized at waypoint {})", j);
         break;
     }
+    if (drawn) what = fmt::format("drawn at random; shown: {}, the likelier: {}", action_name(a), what);
     out += fmt::format("{:>4} {:>4}  {:<28} {}\n", i, j, action, what);
     if (a == Action::end || a == Action::stay || i >= n || ni > n || ni < 0) break;
     i = ni;
@@ -82,6 +84,10 @@ std::string schedule_trajectory_view(const TriangularMdp& mdp, const Schedule& s
   out += fmt::format("switched off after waypoints:{}\n", offs.empty() ? " none" : offs);
   out += fmt::format("started (booted) after waypoints:{}\n", boots.empty() ? " none" : boots);
   out += fmt::format("randomized states: {} on this path, {} in all\n", randomized_on_path, randomized);
+  if (randomized > 0)
+    out += "  at a randomized state the robot draws one action at random, with the probabilities shown,\n"
+           "  when it reaches that decision point (`tradeoff simulate` draws the same way); the schedule's\n"
+           "  values are averages over these draws. This view follows the likelier action there.\n";
   return out;
 }
 

@@ -1,7 +1,7 @@
 // A readable view of a Schedule along the trajectory, for `tradeoff schedule`: starting at
 // s_0^0 it follows the most probable action at each decision point and says where localization
 // stays on, is switched off, or is started (booted) again, with the probabilities wherever the
-// schedule randomizes. Text only; no printing here.
+// schedule randomizes and what such a random draw means. Text only; no printing here.
 #pragma once
 
 #include <string>

@@ -3,6 +3,9 @@
 // a query evaluates back to the query's optimum, bad options give exit code 2.
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -88,6 +91,106 @@ TEST(SolverCli, ScheduleForAQueryEvaluatesBack) {
   EXPECT_FALSE(fs::exists(dir / "schedule.csv"));
   EXPECT_EQ(run("schedule " + dir.string() + " --vertex 999", &out), 2);
   EXPECT_EQ(run("schedule " + dir.string(), &out), 2);
+  fs::remove_all(dir);
+  fs::remove(scratch("solver_cli_test.log"));
+}
+
+// pareto.csv's rows: vertex, P_targ, P_coll, E_energy (then their error bars).
+std::vector<std::array<double, 3>> pareto_rows(const fs::path& csv) {
+  std::vector<std::array<double, 3>> rows;
+  std::istringstream in(read(csv));
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line.rfind("vertex,P_targ,P_coll,E_energy,", 0), 0u) << line;
+  while (std::getline(in, line)) {
+    std::array<double, 4> v{};
+    std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf", &v[0], &v[1], &v[2], &v[3]);
+    rows.push_back({v[1], v[2], v[3]});
+  }
+  return rows;
+}
+
+TEST(SolverCli, RandomizedScheduleIsExplainedAndTheNearestDeterministicVertexOffered) {
+  const fs::path dir = scratch("solver_cli_randomized");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  RandomTriangularOptions o;
+  o.waypoints = 10;
+  const TriangularMdp mdp = random_triangular_mdp(o);
+  write_mdp_json(mdp, (dir / "mdp.json").string());
+  std::string out;
+  ASSERT_EQ(run("pareto " + dir.string(), &out), 0) << out;
+  const auto vertices = pareto_rows(dir / "pareto.csv");
+  ASSERT_GE(vertices.size(), 3u);
+  // A P_targ floor between the vertices' P_targ values, where the cheapest schedule mixes two.
+  double floor = 0.0;
+  for (std::size_t k = 0; k + 1 < vertices.size() && floor == 0.0; ++k) {
+    const double f = (vertices[k][0] + vertices[k + 1][0]) / 2;
+    ASSERT_EQ(run("schedule " + dir.string() + " --minimize E_energy --subject-to \"P_targ>=" + std::to_string(f) + "\"",
+                  &out), 0) << out;
+    if (out.find("randomized states: 0 on this path, 0 in all") == std::string::npos) floor = f;
+  }
+  ASSERT_GT(floor, 0.0) << "no randomized answer found";
+  // The view says what a randomized row is and how a robot carries it out.
+  EXPECT_NE(out.find("drawn at random; shown:"), std::string::npos) << out;
+  EXPECT_NE(out.find("the robot draws one action at random, with the probabilities shown"), std::string::npos) << out;
+  EXPECT_EQ(out.find("(follow "), std::string::npos) << out;
+  // The nearest deterministic schedule: by pareto.csv, the cheapest vertex with P_targ >= floor.
+  std::size_t expected = 0;
+  for (std::size_t k = 0; k < vertices.size(); ++k)
+    if (vertices[k][0] >= floor && (!expected || vertices[k][2] < vertices[expected - 1][2])) expected = k + 1;
+  ASSERT_GT(expected, 0u);
+  const std::string said = "nearest deterministic schedule: Pareto vertex " + std::to_string(expected) + ",";
+  EXPECT_NE(out.find(said), std::string::npos) << out;
+  EXPECT_NE(out.find("  write it with: tradeoff schedule " + dir.string() + " --vertex " + std::to_string(expected) + "\n"),
+            std::string::npos)
+      << out;
+  // A deterministic answer gets no such line.
+  ASSERT_EQ(run("schedule " + dir.string() + " --vertex 1", &out), 0) << out;
+  EXPECT_EQ(out.find("nearest deterministic"), std::string::npos) << out;
+  // A mixture names the vertices it mixes.
+  ASSERT_EQ(run("schedule " + dir.string() + " --mix 1:0.5,2:0.5", &out), 0) << out;
+  EXPECT_NE(out.find("deterministic schedules it mixes: vertices 1, 2\n"), std::string::npos) << out;
+  fs::remove_all(dir);
+  fs::remove(scratch("solver_cli_test.log"));
+}
+
+TEST(SolverCli, RobustFailureSaysHowMuchItMissesAndHowManyParticlesMightPass) {
+  const fs::path dir = scratch("solver_cli_robust");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const TriangularMdp mdp = test::one_waypoint_counted_mdp();
+  write_mdp_json(mdp, (dir / "mdp.json").string());
+  std::string out;
+  ASSERT_EQ(run("pareto " + dir.string(), &out), 0) << out;
+  // Vertex 1 (`on`) estimates P_targ 0.9 from 100 particles; its 95% guarantee is lower. At a
+  // floor of 0.88 the estimate passes by 0.02 and the guarantee misses.
+  ASSERT_EQ(run("schedule " + dir.string() + " --robust --minimize E_energy --subject-to \"P_targ>=0.88\"", &out), 1)
+      << out;
+  EXPECT_NE(out.find("no candidate meets the constraints with 95% confidence"), std::string::npos) << out;
+  EXPECT_NE(out.find("nearest to passing: vertex 1\n"), std::string::npos) << out;
+  const auto at = out.find("  P_targ>=0.88: guaranteed ");
+  ASSERT_NE(at, std::string::npos) << out;
+  double g = 0.0, estimate = 0.0, miss = 0.0;
+  ASSERT_EQ(std::sscanf(out.c_str() + at, "  P_targ>=0.88: guaranteed %lf, estimate %lf: misses by %lf", &g, &estimate,
+                        &miss), 3)
+      << out.substr(at);
+  EXPECT_NEAR(estimate, 0.9, 1e-12);
+  EXPECT_NEAR(miss, 0.88 - g, 1e-6);
+  // N' = 100 (width / margin)^2 with width 0.9 - g and margin 0.02, rounded up to two digits.
+  const double need = 100 * ((0.9 - g) / 0.02) * ((0.9 - g) / 0.02);
+  double step = 1;
+  while (need / step >= 100) step *= 10;
+  const auto rounded = static_cast<long>(std::ceil(need / step) * step);
+  EXPECT_NE(out.find("estimated particles for it to pass: about " + std::to_string(rounded) + " (this MDP has 100)"),
+            std::string::npos)
+      << out;
+  EXPECT_NE(out.find("no schedule written"), std::string::npos) << out;
+  // Above every estimate: relax the constraints, no particle count.
+  ASSERT_EQ(run("schedule " + dir.string() + " --robust --minimize E_energy --subject-to \"P_targ>=0.95\"", &out), 1)
+      << out;
+  EXPECT_NE(out.find("no particle count makes it pass; relax the constraints instead"), std::string::npos) << out;
+  EXPECT_EQ(out.find("estimated particles"), std::string::npos) << out;
   fs::remove_all(dir);
   fs::remove(scratch("solver_cli_test.log"));
 }

@@ -20,25 +20,7 @@
 namespace tradeoff {
 namespace {
 
-// n = 1, N = 100: s_0^0 on (90 to s_1^1, 10 collide) / off (80 to s_1^0, 20 collide); end at
-// s_1^0 (70 in the target), at s_1^1 (all 100 in the target).
-TriangularMdp one_waypoint() {
-  TriangularMdp mdp(1, 100);
-  const StateId s00 = mdp.decision_state(0, 0), s10 = mdp.decision_state(1, 0), s11 = mdp.decision_state(1, 1);
-  auto tr = [](StateId t, std::uint64_t k) { return Transition{t, k, static_cast<double>(k) / 100.0}; };
-  Choice on{Action::on, {tr(s11, 90), tr(mdp.coll(), 10)}, 20.0, 5.0, 2.0};
-  on.spread = RewardSpread{{{20.0, 5.0, 2.0}, {20.0, 5.0, 2.0}}, {0.0, 0.0, 0.0}, {40.0, 10.0, 4.0}};
-  Choice off{Action::off, {tr(s10, 80), tr(mdp.coll(), 20)}, 8.8, 0.0, 0.88};
-  off.spread = RewardSpread{{{10.0, 0.0, 1.0}, {4.0, 0.0, 0.4}}, {1.0, 0.0, 0.1}, {20.0, 0.0, 2.0}};
-  mdp.state(s00).choices = {on, off};
-  mdp.state(s00).reached = 100;
-  mdp.state(s10).choices = {Choice{Action::end, {tr(mdp.targ(), 70), tr(mdp.free(), 30)}}};
-  mdp.state(s10).reached = 80;
-  mdp.state(s11).choices = {Choice{Action::end, {tr(mdp.targ(), 100)}}};
-  mdp.state(s11).reached = 90;
-  for (StateId s : {mdp.coll(), mdp.targ(), mdp.free()}) mdp.state(s).choices = {Choice{Action::stay, {tr(s, 100)}}};
-  return mdp;
-}
+TriangularMdp one_waypoint() { return test::one_waypoint_counted_mdp(); }
 
 TEST(IntervalMdp, ClopperPearsonAtZeroAndFullCountsHasItsClosedForm) {
   const TriangularMdp mdp = one_waypoint();
@@ -196,6 +178,50 @@ TEST(RobustChoice, MeetsTheConstraintsByItsBoundsAndBeatsEveryVertexThatDoes) {
   EXPECT_FALSE(none.feasible);
   EXPECT_DOUBLE_EQ(none.best_reachable.p_targ, robust_optimum(imdp, Objective::p_targ).value);
   EXPECT_DOUBLE_EQ(none.best_reachable.energy_j, robust_optimum(imdp, Objective::e_energy).value);
+}
+
+TEST(RobustChoice, InfeasibleNamesTheNearestCandidateAndTheParticlesItWouldNeed) {
+  const TriangularMdp mdp = one_waypoint();
+  const IntervalMdp imdp(mdp, 0.05);
+  const ParetoFront front = compute_pareto_front(mdp, {Objective::p_targ, Objective::p_coll, Objective::e_energy});
+  // Vertex 1 is `on`: P_targ 0.9 estimated (90 of 100 particles, then all in the target); its
+  // guarantee g lies below. A floor halfway between them: met by the estimate, not by the
+  // guarantee, and every other candidate's estimate is lower (nearer the floor or below it).
+  ASSERT_NEAR(front.vertices[0].values.p_targ, 0.9, 1e-12);
+  const double g = robust_bounds(imdp, Policy::deterministic(mdp, front.vertices[0].choice)).p_targ;
+  ASSERT_LT(g, 0.9);
+  Query q;
+  q.optimize = Objective::e_energy;
+  q.constraints = {{Objective::p_targ, Relation::at_least, (g + 0.9) / 2}};
+  const RobustChoice rc = robust_choice(mdp, imdp, front, q);
+  ASSERT_FALSE(rc.feasible);
+  EXPECT_EQ(rc.nearest_description, "vertex 1");
+  ASSERT_EQ(rc.nearest_misses.size(), 1u);
+  EXPECT_DOUBLE_EQ(rc.nearest_misses[0].guarantee, g);
+  EXPECT_NEAR(rc.nearest_misses[0].estimate, 0.9, 1e-12);
+  EXPECT_NEAR(rc.nearest_misses[0].miss, (0.9 - g) / 2, 1e-12);
+  // The width 0.9 - g must shrink to the margin (0.9 - g) / 2: N x 2^2 = 400 particles.
+  EXPECT_NEAR(rc.particles_needed, 400.0, 1e-6);
+  // A floor above every estimate: no particle count helps; the nearest misses least.
+  q.constraints = {{Objective::p_targ, Relation::at_least, 0.95}};
+  const RobustChoice none = robust_choice(mdp, imdp, front, q);
+  ASSERT_FALSE(none.feasible);
+  EXPECT_TRUE(std::isinf(none.particles_needed));
+  EXPECT_EQ(none.nearest_description, "vertex 1");
+  EXPECT_NEAR(none.nearest_misses[0].miss, 0.95 - g, 1e-12);
+}
+
+TEST(RobustChoice, ParticlesToMeetFollowsTheSquareRootRule) {
+  const Constraint targ{Objective::p_targ, Relation::at_least, 0.95};
+  // Width 0.023, margin 0.011: 2000 x (0.023 / 0.011)^2.
+  EXPECT_NEAR(particles_to_meet(2000, 0.961, 0.938, targ), 2000 * (0.023 / 0.011) * (0.023 / 0.011), 1e-6);
+  // Already met: fewer than now.
+  EXPECT_NEAR(particles_to_meet(2000, 0.961, 0.955, targ), 2000 * (0.006 / 0.011) * (0.006 / 0.011), 1e-6);
+  // The estimate itself misses: never.
+  EXPECT_TRUE(std::isinf(particles_to_meet(2000, 0.94, 0.92, targ)));
+  const Constraint energy{Objective::e_energy, Relation::at_most, 100.0};
+  EXPECT_NEAR(particles_to_meet(1000, 90.0, 110.0, energy), 1000 * 4.0, 1e-9);
+  EXPECT_TRUE(std::isinf(particles_to_meet(1000, 100.0, 101.0, energy)));
 }
 
 }  // namespace

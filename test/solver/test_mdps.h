@@ -64,6 +64,26 @@ inline TriangularMdp tiny_nm_mdp() {
   return b.build(0);
 }
 
+// A triangular MDP with counts and spread (what the robust view needs), n = 1, N = 100: s_0^0 on (90 to s_1^1, 10 collide) / off (80 to s_1^0, 20 collide); end at
+// s_1^0 (70 in the target), at s_1^1 (all 100 in the target).
+inline TriangularMdp one_waypoint_counted_mdp() {
+  TriangularMdp mdp(1, 100);
+  const StateId s00 = mdp.decision_state(0, 0), s10 = mdp.decision_state(1, 0), s11 = mdp.decision_state(1, 1);
+  auto tr = [](StateId t, std::uint64_t k) { return Transition{t, k, static_cast<double>(k) / 100.0}; };
+  Choice on{Action::on, {tr(s11, 90), tr(mdp.coll(), 10)}, 20.0, 5.0, 2.0};
+  on.spread = RewardSpread{{{20.0, 5.0, 2.0}, {20.0, 5.0, 2.0}}, {0.0, 0.0, 0.0}, {40.0, 10.0, 4.0}};
+  Choice off{Action::off, {tr(s10, 80), tr(mdp.coll(), 20)}, 8.8, 0.0, 0.88};
+  off.spread = RewardSpread{{{10.0, 0.0, 1.0}, {4.0, 0.0, 0.4}}, {1.0, 0.0, 0.1}, {20.0, 0.0, 2.0}};
+  mdp.state(s00).choices = {on, off};
+  mdp.state(s00).reached = 100;
+  mdp.state(s10).choices = {Choice{Action::end, {tr(mdp.targ(), 70), tr(mdp.free(), 30)}}};
+  mdp.state(s10).reached = 80;
+  mdp.state(s11).choices = {Choice{Action::end, {tr(mdp.targ(), 100)}}};
+  mdp.state(s11).reached = 90;
+  for (StateId s : {mdp.coll(), mdp.targ(), mdp.free()}) mdp.state(s).choices = {Choice{Action::stay, {tr(s, 100)}}};
+  return mdp;
+}
+
 // Every deterministic memoryless schedule (choice per state id), by odometer enumeration.
 inline void for_each_deterministic(const TriangularMdp& mdp,
                                    const std::function<void(const std::vector<std::uint8_t>&)>& f) {
