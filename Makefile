@@ -1,6 +1,8 @@
 # Top-level pipeline. `make demo` is the README's first command; `make paper` reproduces every
 # case study of the paper from scenarios/ into out/ plus the hardware design comparison.
 # Safe with `make -j`: every output directory has exactly one rule writing it.
+# The comparison asks the paper's question (duration bounds of 130 s, 120 s and exactly 90 s);
+# without --durations, `compare` derives its bounds from the two fronts.
 
 BUILD ?= build
 TRADEOFF := $(BUILD)/tradeoff
@@ -53,7 +55,7 @@ $(OUT)/%/fidelity/summary.txt: $(OUT)/%/report.md
 	scripts/fidelity.sh $(OUT)/$* $(FIDELITY_RUNS) $(TRADEOFF)
 
 $(OUT)/compare/compare.md: $(OUT)/hardware-ipc/report.md $(OUT)/hardware-ipc2/report.md
-	$(TRADEOFF) compare $(OUT)/hardware-ipc $(OUT)/hardware-ipc2 -o $(OUT)/compare
+	$(TRADEOFF) compare $(OUT)/hardware-ipc $(OUT)/hardware-ipc2 -o $(OUT)/compare --durations '<=130,<=120,=90'
 
 # A design sweep (docs/sweep-format.md) into $(OUT)/sweep-<name>/; rerunning resumes it (finished
 # designs are kept), SWEEP_OPTIONS="--force" runs everything again, "--engine slurm" uses Slurm.

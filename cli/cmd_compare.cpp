@@ -1,6 +1,7 @@
 // `tradeoff compare OUT_A OUT_B [-o DIR] [--durations <=130,<=120,=90]`: compares two designs of
 // the same mission (e.g. the hardware IPC vs IPC2) from their `tradeoff run` outputs: for each
-// duration bound which design reaches which P_targ / P_coll at what energy (exact LPs), where
+// duration bound (given, or derived from the two fronts) which design reaches which P_targ /
+// P_coll at what energy (exact LPs), where
 // one dominates the other, and both fronts in one figure. Writes DIR/compare.md, compare.csv,
 // DIR/figures/compare_fronts.{svg,png}, staged and moved into DIR together.
 #include <filesystem>
@@ -36,14 +37,17 @@ std::string front_rows(const FrontFile& f) {
 
 int run_compare(const std::vector<std::string>& args) {
   po::options_description opts("options");
-  std::string dir_a, dir_b, out_dir, durations = "<=130,<=120,=90";
+  std::string dir_a, dir_b, out_dir, durations;
   bool no_figures = false;
   double max_memory_mb = 0;
   opts.add_options()
       ("a", po::value(&dir_a)->required(), "OUT_A (a `tradeoff run` output directory)")
       ("b", po::value(&dir_b)->required(), "OUT_B")
       ("output,o", po::value(&out_dir), "where to write (default: OUT_A/../compare)")
-      ("durations", po::value(&durations)->default_value(durations), "duration bounds in s: <=D or =D, comma-separated")
+      ("durations", po::value(&durations),
+       "duration bounds in s: <=D or =D, comma-separated, e.g. the paper's <=130,<=120,=90 (default: from the two "
+       "fronts' vertices' E_duration: <= the longest, = the larger of the two fronts' shortest, and their midpoint; "
+       "docs/outputs.md)")
       ("no-figures", po::bool_switch(&no_figures), "do not run gnuplot")
       ("max-memory", po::value(&max_memory_mb)->default_value(0),
        "refuse to read inputs needing more than this many MiB (0 = half of physical memory)");
@@ -52,7 +56,8 @@ int run_compare(const std::vector<std::string>& args) {
   po::variables_map vm;
   if (!parse_options("compare", "OUT_A OUT_B [-o DIR] [--durations <=130,<=120,=90]", opts, pos, args, vm))
     return kOk;
-  const auto bounds = parse_duration_bounds(durations, "--durations");
+  std::vector<DurationBound> bounds;
+  if (vm.count("durations")) bounds = parse_duration_bounds(durations, "--durations");
   if (out_dir.empty()) out_dir = (fs::path(dir_a).lexically_normal().parent_path() / "compare").string();
   const std::size_t memory_cap = memory_cap_bytes(max_memory_mb);
   // DIR is locked and its files staged, then moved in together (docs/reliability.md).
@@ -67,7 +72,20 @@ int run_compare(const std::vector<std::string>& args) {
   const TriangularMdp mdp_a = load(dir_a), mdp_b = load(dir_b);
   const FrontFile front_a = read_front_json((fs::path(dir_a) / "pareto.json").string(), memory_cap);
   const FrontFile front_b = read_front_json((fs::path(dir_b) / "pareto.json").string(), memory_cap);
-  const Comparison c = compare_designs(mdp_a, front_a, mdp_b, front_b, bounds);
+  std::string bounds_origin;
+  if (!vm.count("durations")) {
+    bounds = default_duration_bounds(front_a, front_b);
+    if (bounds.empty())
+      throw InputError((fs::path(front_a.vertices.empty() ? dir_a : dir_b) / "pareto.json").string(), 0, "vertices",
+                       "a front without vertices gives no duration bounds; give them with --durations");
+    std::string list;
+    for (const DurationBound& b : bounds) list += (list.empty() ? "" : ", ") + b.text();
+    bounds_origin = "Duration bounds (no `--durations` given): " + list +
+                    ", from the fronts' vertices: the longest E_duration of any vertex, the larger of the two "
+                    "fronts' shortest, and between them, each rounded up to three significant digits.";
+  }
+  Comparison c = compare_designs(mdp_a, front_a, mdp_b, front_b, bounds);
+  c.bounds_origin = bounds_origin;
 
   const fs::path out(staged.path());
   write_file_atomically((out / "compare.md").string(), comparison_markdown(c));

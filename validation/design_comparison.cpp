@@ -156,6 +156,38 @@ std::vector<DurationBound> parse_duration_bounds(const std::string& text, const 
   return out;
 }
 
+namespace {
+
+// Rounded up to three significant digits: 129.3 -> 130, 60.31 -> 60.4.
+double round_up_three_digits(double v) {
+  if (!(v > 0.0)) return v;
+  const double step = std::pow(10.0, std::floor(std::log10(v)) - 2.0);
+  // A value already on the grid (up to rounding) stays where it is.
+  const double steps = v / step;
+  return (std::abs(steps - std::round(steps)) < 1e-9 ? std::round(steps) : std::ceil(steps)) * step;
+}
+
+}  // namespace
+
+std::vector<DurationBound> default_duration_bounds(const FrontFile& a, const FrontFile& b) {
+  if (a.vertices.empty() || b.vertices.empty()) return {};
+  auto shortest = [](const FrontFile& f) {
+    double d = INFINITY;
+    for (const ObjectiveValues& v : f.vertices) d = std::min(d, v.duration_s);
+    return d;
+  };
+  double longest = 0.0;
+  for (const FrontFile* f : {&a, &b})
+    for (const ObjectiveValues& v : f->vertices) longest = std::max(longest, v.duration_s);
+  const double hi = round_up_three_digits(longest);
+  const double lo = std::min(hi, round_up_three_digits(std::max(shortest(a), shortest(b))));
+  const double mid = round_up_three_digits((lo + hi) / 2.0);
+  std::vector<DurationBound> out = {{hi, false}};
+  if (mid < hi && mid > lo) out.push_back({mid, false});
+  out.push_back({lo, true});
+  return out;
+}
+
 Comparison compare_designs(const TriangularMdp& mdp_a, const FrontFile& front_a, const TriangularMdp& mdp_b,
                            const FrontFile& front_b, const std::vector<DurationBound>& bounds) {
   Comparison c;
@@ -173,6 +205,7 @@ Comparison compare_designs(const TriangularMdp& mdp_a, const FrontFile& front_a,
   std::vector<Objective> common;
   for (Objective o : front_a.objectives)
     if (std::find(front_b.objectives.begin(), front_b.objectives.end(), o) != front_b.objectives.end()) common.push_back(o);
+  c.front_objectives = common;
   c.a_vertices = front_a.vertices.size();
   c.b_vertices = front_b.vertices.size();
   c.a_dominated_by_b = dominated_count(front_b, front_a, common);
@@ -186,6 +219,7 @@ std::string comparison_markdown(const Comparison& c) {
   s += "For each bound on the expected duration: the largest P_targ, the smallest P_coll, and the least "
        "E_energy among the schedules reaching that P_targ (with its P_coll), each an exact LP over the "
        "design's MDP.\n\n";
+  if (!c.bounds_origin.empty()) s += c.bounds_origin + "\n\n";
   s += "| duration bound | design | max P_targ | min P_coll | E_energy [J] at max P_targ | P_coll there | "
        "E_duration [s] there | verdict |\n|---|---|---:|---:|---:|---:|---:|---|\n";
   for (const ComparisonRow& r : c.rows)
@@ -198,15 +232,43 @@ std::string comparison_markdown(const Comparison& c) {
         s += fmt::format("| {} | {} | {} | {} | {:.1f} | {} | {:.1f} | {} |\n", r.bound.text(), name, p4(d.p_targ_max),
                          p4(d.p_coll_min), d.energy_j, p4(d.p_coll_at_best), d.duration_s, k == 0 ? r.verdict : "");
     }
-  s += fmt::format("\nFronts: {} of A's {} vertices are weakly dominated by B's front; {} of B's {} vertices by A's "
-                   "front.\n",
-                   c.a_dominated_by_b, c.a_vertices, c.b_dominated_by_a, c.b_vertices);
-  if (c.b_dominated_by_a == c.b_vertices && c.a_dominated_by_b < c.a_vertices)
-    s += "A dominates B: every achievable trade-off of B is matched or beaten by A.\n";
-  else if (c.a_dominated_by_b == c.a_vertices && c.b_dominated_by_a < c.b_vertices)
-    s += "B dominates A: every achievable trade-off of A is matched or beaten by B.\n";
+  // A vertex "reached" by the other front is matched or beaten by a point of it. When one design
+  // dominates, the other's front can reach its vertices only where the fronts touch (a vertex on
+  // the dominating front that a point of the dominated one beat would not be Pareto-optimal), so
+  // the counts are worded as ties there, never as the dominated design being better.
+  std::string names;
+  for (Objective o : c.front_objectives) names += (names.empty() ? "" : ", ") + std::string(objective_name(o));
+  s += fmt::format("\nFronts, on the objectives both optimize ({}): a vertex is reached by the other front when some "
+                   "point of that front is at least as good in all of them. B's front reaches {} of A's {} vertices; "
+                   "A's front reaches {} of B's {}.\n",
+                   names, c.a_dominated_by_b, c.a_vertices, c.b_dominated_by_a, c.b_vertices);
+  auto dominance = [](const char* winner, const char* loser, std::size_t loser_vertices, std::size_t ties) {
+    std::string t = fmt::format("{} dominates {}: {}'s front reaches all {} of {}'s vertices, so every trade-off {} "
+                                "achieves, {} achieves as well or better.",
+                                winner, loser, winner, loser_vertices, loser, loser, winner);
+    if (ties == 1)
+      t += fmt::format(" The 1 of {}'s vertices that {}'s front reaches is a point both designs achieve (the fronts "
+                       "touch there), not one where {} is better.",
+                       winner, loser, loser);
+    else if (ties > 1)
+      t += fmt::format(" The {} of {}'s vertices that {}'s front reaches are points both designs achieve (the fronts "
+                       "touch there), not ones where {} is better.",
+                       ties, winner, loser, loser);
+    return t + "\n";
+  };
+  const bool a_all = c.a_dominated_by_b == c.a_vertices, b_all = c.b_dominated_by_a == c.b_vertices;
+  if (a_all && b_all)
+    s += "The fronts coincide: each reaches every vertex of the other.\n";
+  else if (b_all)
+    s += dominance("A", "B", c.b_vertices, c.a_dominated_by_b);
+  else if (a_all)
+    s += dominance("B", "A", c.a_vertices, c.b_dominated_by_a);
   else
-    s += "Neither front dominates the other everywhere.\n";
+    s += fmt::format("Neither front dominates the other on all of these objectives: {} of A's {} vertices {} out of "
+                     "reach of B's front and {} of B's {} out of reach of A's, so each design has trade-offs the other "
+                     "cannot match. (The verdicts above compare only the answers under each duration bound.)\n",
+                     c.a_vertices - c.a_dominated_by_b, c.a_vertices, c.a_vertices - c.a_dominated_by_b == 1 ? "is" : "are",
+                     c.b_vertices - c.b_dominated_by_a, c.b_vertices);
   return s;
 }
 

@@ -33,6 +33,13 @@ struct DurationBound {
 // "<=130,<=120,=90" (a bare number means <=); InputError naming `field`.
 std::vector<DurationBound> parse_duration_bounds(const std::string& text, const std::string& field);
 
+// The bounds `compare` asks about when none are given, from the two fronts' vertices' E_duration
+// (docs/outputs.md): "<= hi" with hi the longest any vertex of either front takes (no vertex is
+// cut off), "= lo" with lo the larger of the two fronts' shortest (the shortest both fronts'
+// vertices reach), and "<= (lo + hi) / 2" between them; each rounded up to three significant
+// digits. Fewer bounds when they coincide; none when a front has no vertex.
+std::vector<DurationBound> default_duration_bounds(const FrontFile& a, const FrontFile& b);
+
 struct DesignAnswer {
   bool feasible = false;
   double p_targ_max = 0.0;   // max P_targ under the bound
@@ -50,6 +57,8 @@ struct ComparisonRow {
 
 struct Comparison {
   std::string name_a, name_b;
+  std::vector<Objective> front_objectives;  // those both fronts optimize, on which they are compared
+  std::string bounds_origin;  // how the bounds were chosen when derived (empty when given)
   std::vector<ComparisonRow> rows;
   // Vertices of one front weakly dominated by the other front (its downward closure), per count.
   std::size_t a_dominated_by_b = 0, b_dominated_by_a = 0;
