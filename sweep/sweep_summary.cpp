@@ -100,6 +100,11 @@ SweepSummary summarize_sweep(const SweepPlan& plan, std::vector<SweepRow> rows) 
   std::stable_sort(s.ranking.begin(), s.ranking.end(), [&](std::size_t a, std::size_t b) {
     return s.rows[a].result->answers.cheapest.energy_j < s.rows[b].result->answers.cheapest.energy_j;
   });
+  for (std::size_t i = 0; i < s.rows.size(); ++i) {
+    const auto& r = s.rows[i].result;
+    if (!r || !r->answers.feasible || !r->sigma_on || !(r->sigma_on->energy_j > 0)) continue;
+    if (!s.reference || r->sigma_on->energy_j < s.rows[*s.reference].result->sigma_on->energy_j) s.reference = i;
+  }
   return s;
 }
 
@@ -192,6 +197,16 @@ std::string sweep_markdown(const SweepSummary& s, const std::vector<std::string>
                     plan.requirements_text.empty() ? "none" : plan.requirements_text, plan.runs);
   md += fmt::format("{} done, {} failed, {} not run; {} meet the requirements.\n\n", s.done(), s.failed(),
                     s.rows.size() - s.done() - s.failed(), s.ranking.size());
+  // Each design's saving against its own sigma_on says what scheduling gains on that hardware;
+  // against one common sigma_on, what the design gains over the best always-on design.
+  const std::optional<ObjectiveValues> reference_on =
+      s.reference ? s.rows[*s.reference].result->sigma_on : std::nullopt;
+  const std::string reference_label =
+      s.reference ? "saving vs " + s.rows[*s.reference].design->id + "'s sigma_on" : std::string("saving vs common sigma_on");
+  auto saving_text = [](const std::optional<ObjectiveValues>& on, double energy_j) {
+    if (!on || !(on->energy_j > 0)) return std::string("-");
+    return fmt::format("{:.1f}%", 100.0 * (on->energy_j - energy_j) / on->energy_j);
+  };
   auto header = [&] {
     std::string h = "| rank | design |";
     std::string sep = "|---:|---|";
@@ -199,8 +214,9 @@ std::string sweep_markdown(const SweepSummary& s, const std::vector<std::string>
       h += " " + p + " |";
       sep += "---|";
     }
-    h += " min E_energy (J) | P_targ | P_coll | E_duration (s) | max P_targ | min P_coll | saving vs sigma_on | fidelity | dominated by |\n";
-    sep += "---:|---:|---:|---:|---:|---:|---:|---|---|\n";
+    h += " min E_energy (J) | P_targ | P_coll | E_duration (s) | max P_targ | min P_coll | saving vs own sigma_on | " +
+         reference_label + " | fidelity | dominated by |\n";
+    sep += "---:|---:|---:|---:|---:|---:|---:|---:|---|---|\n";
     return h + sep;
   };
   auto row_text = [&](std::size_t rank, std::size_t i) {
@@ -209,9 +225,7 @@ std::string sweep_markdown(const SweepSummary& s, const std::vector<std::string>
     std::string line = fmt::format("| {} | {} |", rank, row.design->id);
     for (const std::string& v : row.design->parameters) line += " " + one_line_text(v) + " |";
     const ObjectiveValues& c = r.answers.cheapest;
-    std::string saving = "-";
-    if (r.sigma_on && r.sigma_on->energy_j > 0)
-      saving = fmt::format("{:.1f}%", 100.0 * (r.sigma_on->energy_j - c.energy_j) / r.sigma_on->energy_j);
+    const std::string saving = saving_text(r.sigma_on, c.energy_j) + " | " + saving_text(reference_on, c.energy_j);
     std::string dominated;
     for (std::size_t k = 0; k < s.dominated_by[i].size() && k < 6; ++k)
       dominated += (k ? ", " : "") + s.rows[s.dominated_by[i][k]].design->id;
@@ -226,6 +240,12 @@ std::string sweep_markdown(const SweepSummary& s, const std::vector<std::string>
     md += fmt::format("**Best design: {}** ({}): minimum expected energy {:.1f} J meeting the requirements.\n\n",
                       best.design->id, one_line_text(parameters_text(plan, *best.design)),
                       best.result->answers.cheapest.energy_j);
+    if (reference_on)
+      md += fmt::format("Savings: \"saving vs own sigma_on\" compares each design's min E_energy with the always-on "
+                        "schedule sigma_on of the same design (what scheduling gains on that hardware); \"{}\" with "
+                        "one common reference for every row, the sigma_on of {} ({:.1f} J), the least sigma_on energy "
+                        "among the designs meeting the requirements.\n\n",
+                        reference_label, s.rows[*s.reference].design->id, reference_on->energy_j);
     std::vector<std::size_t> undominated;
     for (std::size_t i : s.ranking)
       if (s.dominated_by[i].empty()) undominated.push_back(i);

@@ -37,6 +37,9 @@ struct SweepSummary {
   std::vector<SweepRow> rows;                       // plan order
   std::vector<std::vector<std::size_t>> dominated_by;  // per row, the rows dominating it
   std::vector<std::size_t> ranking;  // the feasible rows, cheapest first (ties: plan order)
+  // The common reference of sweep.md's savings: among the rows meeting the requirements, the one
+  // whose sigma_on uses the least E_energy (ties: plan order); none without such a row.
+  std::optional<std::size_t> reference;
   std::size_t done() const;
   std::size_t failed() const;
 };

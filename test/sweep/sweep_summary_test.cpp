@@ -105,6 +105,46 @@ TEST(SweepSummary, RankingStatusesAndCsv) {
   EXPECT_NE(md.find("cannot meet the requirements (1)"), std::string::npos) << md;
 }
 
+TEST(SweepSummary, SavingsAgainstOwnAndACommonSigmaOn) {
+  SweepPlan plan;
+  plan.name = "t";
+  plan.parameter_names = {"module"};
+  plan.parameter_numeric = {false};
+  for (int i = 0; i < 3; ++i) {
+    Design d;
+    d.id = "d" + std::to_string(i + 1);
+    d.index = static_cast<std::size_t>(i);
+    d.parameters = {i == 0 ? "4 W" : (i == 1 ? "10 W" : "20 W")};
+    plan.designs.push_back(d);
+  }
+  auto with_sigma_on = [](DesignResult r, double on_energy) {
+    ObjectiveValues on = ObjectiveValues::unknown();
+    on.energy_j = on_energy;
+    r.sigma_on = on;
+    return r;
+  };
+  std::vector<SweepRow> rows(3);
+  for (std::size_t i = 0; i < 3; ++i) {
+    rows[i].design = &plan.designs[i];
+    rows[i].status = DesignStatus::done;
+  }
+  // d1 (4 W): 840 J against its own sigma_on of 1000 J; d2 (10 W): 980 J against 1400 J; d3 does
+  // not meet the requirements and has the cheapest sigma_on, which is therefore not the reference.
+  rows[0].result = with_sigma_on(result("d1", true, 840, 0.99, 0.01), 1000);
+  rows[1].result = with_sigma_on(result("d2", true, 980, 0.99, 0.005), 1400);
+  rows[2].result = with_sigma_on(result("d3", false, 0, 0.5, 0.2), 900);
+  const SweepSummary s = summarize_sweep(plan, rows);
+  ASSERT_TRUE(s.reference);
+  EXPECT_EQ(*s.reference, 0u);
+  const std::string md = sweep_markdown(s, {});
+  EXPECT_NE(md.find("| saving vs own sigma_on | saving vs d1's sigma_on |"), std::string::npos) << md;
+  EXPECT_NE(md.find("the sigma_on of d1 (1000.0 J)"), std::string::npos) << md;
+  // d1: (1000 - 840) / 1000 against both; d2: (1400 - 980) / 1400 = 30.0% against its own, which
+  // looks better than d1's 16.0%, and (1000 - 980) / 1000 = 2.0% against the common reference.
+  EXPECT_NE(md.find("| 16.0% | 16.0% |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 30.0% | 2.0% |"), std::string::npos) << md;
+}
+
 // On a real MDP: the cheapest schedule meeting the requirements meets them, and no Pareto vertex
 // (a deterministic schedule) that meets them is cheaper; the best P_targ is at least every
 // vertex's that meets the P_coll requirement.
