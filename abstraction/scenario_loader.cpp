@@ -419,7 +419,7 @@ Scenario Loader::load(const YAML::Node& root) const {
   for (std::size_t k = 0; k < sc.waypoints.size(); ++k) {
     const Point2 p = sc.waypoints[k];
     if (coll.clearance(p.x_m, p.y_m) < 0)
-      fail(wps[k], "trajectory.waypoints[" + std::to_string(k) + "]", "waypoint collides: " + what_collides(p));
+      fail(wps[k], "trajectory.waypoints[" + std::to_string(k) + "]", "waypoint " + std::to_string(k + 1) + " collides: " + what_collides(p));
   }
   if (!point_in_polygon(w.target, sc.waypoints.back().x_m, sc.waypoints.back().y_m))
     fail(target, "workspace.target", "expected the target polygon to contain the last waypoint");

@@ -10,6 +10,7 @@
 
 #include "abstraction/mdp_json.h"
 #include "cli/command.h"
+#include "cli/console.h"
 #include "cli/options.h"
 #include "cli/output_paths.h"
 #include "common/atomic_file.h"
@@ -39,7 +40,7 @@ std::string front_rows(const FrontFile& f) {
 int run_compare(const std::vector<std::string>& args) {
   po::options_description opts("options");
   std::string dir_a, dir_b, out_dir, durations;
-  bool no_figures = false;
+  bool no_figures = false, quiet = false;
   double max_memory_mb = 0;
   opts.add_options()
       ("a", po::value(&dir_a)->required(), "OUT_A (a `tradeoff run` output directory)")
@@ -50,6 +51,7 @@ int run_compare(const std::vector<std::string>& args) {
        "fronts' vertices' E_duration: <= the longest, = the larger of the two fronts' shortest, and their midpoint; "
        "docs/outputs.md)")
       ("no-figures", po::bool_switch(&no_figures), "do not run gnuplot")
+      ("quiet,q", po::bool_switch(&quiet), "only warnings, errors and what was written (docs/outputs.md)")
       ("max-memory", po::value(&max_memory_mb)->default_value(0),
        "refuse to read inputs needing more than this many MiB (0 = half of physical memory)");
   po::positional_options_description pos;
@@ -104,7 +106,8 @@ int run_compare(const std::vector<std::string>& args) {
   fs::create_directories(out / "figures");
   write_file_atomically((out / "figures" / "front_a.dat").string(), front_rows(front_a));
   write_file_atomically((out / "figures" / "front_b.dat").string(), front_rows(front_b));
-  std::cout << comparison_markdown(c);
+  const Console console(quiet);
+  console.out() << comparison_markdown(c);
   if (!no_figures) {
     std::vector<Objective> objs = front_a.objectives;
     for (const char* fmt : {"svg", "png"}) {
@@ -118,15 +121,17 @@ int run_compare(const std::vector<std::string>& args) {
            "cols=" + gnuplot_quote(front_columns(objs)), "names=" + gnuplot_quote(front_names(objs))},
           fig.string(), (fig / "gnuplot.log").string(), {made});
       if (!r.ok) {
-        std::cerr << (r.ran ? "warning: figures/" : "note: figures/") << made << " not made: " << r.message;
-        if (r.ran) std::cerr << " (log: " << one_line_text((fs::path(out_dir) / "figures" / "gnuplot.log").string()) << ")";
-        std::cerr << "\n";
+        const std::string what = "figures/" + made + " not made: " + r.message;
+        if (r.ran)
+          Console::warning(what + " (log: " + one_line_text((fs::path(out_dir) / "figures" / "gnuplot.log").string()) + ")");
+        else
+          console.note(what);
         break;
       }
     }
   }
   staged.commit();
-  std::cout << "wrote " << (fs::path(out_dir) / "compare.md").string() << "\n";
+  console.result() << "wrote " << (fs::path(out_dir) / "compare.md").string() << "\n";
   return kOk;
 }
 

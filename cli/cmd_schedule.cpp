@@ -18,6 +18,7 @@
 #include "abstraction/mdp_json.h"
 #include "abstraction/scenario_loader.h"
 #include "cli/command.h"
+#include "cli/console.h"
 #include "cli/options.h"
 #include "cli/output_paths.h"
 #include "cli/pipeline.h"
@@ -210,7 +211,7 @@ int run_schedule(const std::vector<std::string>& args) {
   int vertex = 0;
   unsigned threads = 0;
   std::string solver = "embedded";
-  bool held_out = false, robust = false;
+  bool held_out = false, robust = false, quiet = false;
   double beta = kDefaultRobustBeta;
   PrismOptions prism;
   opts.add_options()
@@ -235,7 +236,9 @@ int run_schedule(const std::vector<std::string>& args) {
       ("beta", po::value(&beta)->default_value(kDefaultRobustBeta, "0.05"), "the guarantees' confidence is 1 - beta")
       ("held-out", po::bool_switch(&held_out),
        "also evaluate the schedule on OUT/mdp-held-out.json, an independently seeded MDP it was not chosen on")
-      ("threads,j", po::value(&threads)->default_value(0), "worker threads (0 = every core; at most 1024)");
+      ("threads,j", po::value(&threads)->default_value(0), "worker threads (0 = every core; at most 1024)")
+      ("quiet,q", po::bool_switch(&quiet),
+       "only warnings, errors, why no schedule was written and what was (docs/outputs.md)");
   add_prism_options(opts, prism);
   po::positional_options_description pos;
   pos.add("out", 1);
@@ -244,6 +247,7 @@ int run_schedule(const std::vector<std::string>& args) {
                                  "--subject-to C | --sigma on|off) [options]",
                      opts, pos, args, vm))
     return kOk;
+  const Console console(quiet);
   const int modes = (vm.count("vertex") > 0) + (vm.count("mix") > 0) + (vm.count("minimize") > 0) +
                     (vm.count("maximize") > 0) + (vm.count("sigma") > 0) +
                     (vm.count("subject-to") > 0 && !vm.count("minimize") && !vm.count("maximize"));
@@ -358,7 +362,7 @@ int run_schedule(const std::vector<std::string>& args) {
       }
       const std::string conf = fmt::format("{:g}%", 100 * (1 - beta));
       if (!rc.feasible) {
-        std::cout << fmt::format("robust {}: no candidate meets the constraints with {} confidence ({} candidates: "
+        console.result() << fmt::format("robust {}: no candidate meets the constraints with {} confidence ({} candidates: "
                                  "vertices, their pairwise mixtures, the robust optima)\n",
                                  asked, conf, rc.candidates)
                   << "best guarantees reachable, each on its own:\n"
@@ -379,7 +383,7 @@ int run_schedule(const std::vector<std::string>& args) {
                                   plain_decimal(rc.best_vertex_bound.duration_s, 6), out_dir, rc.best_vertex);
       else if (rc.best_vertex == 0)
         alternative = "nearest deterministic schedule: no vertex's guarantees meet every constraint\n";
-      std::cout << fmt::format("robust {}: {} of {} candidates\n", asked, rc.description, rc.candidates)
+      console.out() << fmt::format("robust {}: {} of {} candidates\n", asked, rc.description, rc.candidates)
                 << fmt::format("with {} confidence: P_targ >= {}, P_coll <= {}, E_energy <= {} J, E_duration <= {} s\n",
                                conf, plain_decimal(rc.bound.p_targ, 6), plain_decimal(rc.bound.p_coll, 6),
                                plain_decimal(rc.bound.energy_j, 6), plain_decimal(rc.bound.duration_s, 6));
@@ -387,13 +391,13 @@ int run_schedule(const std::vector<std::string>& args) {
       what = "robust " + asked + ": " + rc.description;
     } else if (solver == "prism") {
       const PrismQueryResult pr = prism_lp_schedule(mdp, q, prism, out_dir);
-      std::cout << fmt::format("{} (-lp): {}\n", pr.solver, pr.property);
+      console.out() << fmt::format("{} (-lp): {}\n", pr.solver, pr.property);
       if (pr.status == QueryStatus::infeasible) {
-        std::cout << "PRISM: the constraints cannot be met; no schedule written (log: " << pr.log_path << ")\n";
+        console.result() << "PRISM: the constraints cannot be met; no schedule written (log: " << pr.log_path << ")\n";
         return kCheckFailed;
       }
       if (q.optimize)
-        std::cout << fmt::format("PRISM's value {}, its strategy evaluates on our MDP to {}\n",
+        console.out() << fmt::format("PRISM's value {}, its strategy evaluates on our MDP to {}\n",
                                  plain_decimal(pr.prism_value), plain_decimal(pr.evaluated.get(*q.optimize)));
       policy = pr.policy;
       answered = q;
@@ -414,11 +418,11 @@ int run_schedule(const std::vector<std::string>& args) {
       what += " subject to";
       for (const Constraint& c : q.constraints) what += " " + constraint_text(c);
     }
-    std::cout << what << ": " << r.message << "\n";
+    (r.status == QueryStatus::infeasible ? console.result() : console.out()) << what << ": " << r.message << "\n";
     if (r.status == QueryStatus::infeasible) {
       std::string best;
       if (q.optimize) best = fmt::format("; the {} {} there", q.maximize ? "highest" : "lowest", objective_name(*q.optimize));
-      std::cout << fmt::format("closest achievable (every constraint relaxed by {} of its range{}, and no schedule "
+      console.result() << fmt::format("closest achievable (every constraint relaxed by {} of its range{}, and no schedule "
                                "dominates it):\n",
                                plain_decimal(r.relaxation, 6), best)
                 << values_text(r.closest_values) << "no schedule written\n";
@@ -427,17 +431,17 @@ int run_schedule(const std::vector<std::string>& args) {
     policy = r.policy;
     answered = q;
     if (q.optimize)
-      std::cout << fmt::format("LP optimum {}, schedule evaluates to {}\n", plain_decimal(r.lp_value),
+      console.out() << fmt::format("LP optimum {}, schedule evaluates to {}\n", plain_decimal(r.lp_value),
                                plain_decimal(r.values.get(*q.optimize)));
     }  // embedded solver
   }
 
   const Schedule schedule = schedule_from_policy(mdp, policy);
-  std::cout << "schedule: " << what << "\n" << prediction_text(predict(mdp, schedule)) << "\n";
+  console.out() << "schedule: " << what << "\n" << prediction_text(predict(mdp, schedule)) << "\n";
   if (held)
-    std::cout << fmt::format("on the held-out MDP (seed {}):\n", held->provenance().seed)
+    console.out() << fmt::format("on the held-out MDP (seed {}):\n", held->provenance().seed)
               << prediction_text(predict(*held, schedule)) << "\n";
-  std::cout << schedule_trajectory_view(mdp, schedule);
+  console.out() << schedule_trajectory_view(mdp, schedule);
   if (randomized_states(schedule) > 0) {
     if (answered) {
       ParetoOptions options;
@@ -446,7 +450,7 @@ int run_schedule(const std::vector<std::string>& args) {
       alternative = deterministic_alternative_text(compute_pareto_front(mdp, objectives, options), *answered,
                                                    evaluate_schedule(mdp, schedule), out_dir);
     }
-    std::cout << alternative;
+    console.out() << alternative;
   }
   if (solver_comment.empty()) {
     write_schedule_csv(schedule, written);
@@ -456,7 +460,7 @@ int run_schedule(const std::vector<std::string>& args) {
     write_file_atomically(written, solver_comment + csv.str());
   }
   staged.commit();
-  std::cout << "wrote " << output << "\n";
+  console.result() << "wrote " << output << "\n";
   return kOk;
 }
 

@@ -236,7 +236,7 @@ std::vector<std::string> abstraction_warnings(const Scenario& sc, const Abstract
       for (const Choice& c : st.choices)
         if (st.reached > 0 && (c.action == Action::on || c.action == Action::sbo)) on_runs += mdp.particles();
     warnings.push_back(fmt::format(
-        "{} of the {} particles the abstraction ran through an on-law ({:.1f}%) did not trigger "
+        "{} of the {} particles the abstraction ran through an on-law ({:.3g}%) did not trigger "
         "(controller.eps_mean_m {}, eps_var {}) and ended the law unconverged at controller.timeout_s ({} s), so "
         "those on-laws' durations and energies are the timeout's, not the trigger's: loosen eps_mean_m / eps_var so "
         "that the filter can converge",

@@ -25,6 +25,9 @@ results := $(foreach n,$(NAMES),$(OUT)/$(n)/validation.json $(if $(PRISM),$(OUT)
 
 all: $(results)
 .PHONY: all clean
+# Every file of the chain is a result of its own (make would otherwise delete the intermediate
+# ones, and rebuild them next time).
+.SECONDARY:
 
 # 1. The MDP and every exported model (a new MDP also removes what was derived from the old one).
 $(OUT)/%/mdp.json: $(SCENARIO_DIR)/%.yaml

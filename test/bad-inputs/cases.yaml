@@ -105,11 +105,11 @@
 - name: yaml-waypoint-in-obstacle
   args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
   exit: 2
-  stderr: [scenario.yaml, ':25:', 'trajectory.waypoints[1]', waypoint collides, "inside obstacle workspace.obstacles[0] 'block' (line 20)"]
+  stderr: [scenario.yaml, ':25:', 'trajectory.waypoints[1]', waypoint 2 collides, "inside obstacle workspace.obstacles[0] 'block' (line 20)"]
 - name: yaml-waypoint-in-unnamed-obstacle
   args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
   exit: 2
-  stderr: [scenario.yaml, ':28:', 'trajectory.waypoints[3]', 'waypoint collides: inside obstacle workspace.obstacles[2] (line 24)']
+  stderr: [scenario.yaml, ':28:', 'trajectory.waypoints[3]', 'waypoint 4 collides: inside obstacle workspace.obstacles[2] (line 24)']
 - name: yaml-target-misses-last-waypoint
   args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
   exit: 2
