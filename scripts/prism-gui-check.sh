@@ -177,7 +177,21 @@ header="$(ocr "1016x20+$((X + 0))+$((Y + 64))")"
 fold() { tr -d ' ' | tr 'A-Zq1|' 'a-zgll'; }
 [[ "$(fold <<< "$header")" == *"$(fold <<< "propertieslist:$(basename -- "$props")")"* ]] ||
   fail "the GUI did not load $props (Properties tab header: $header)"
-invalid="$(count "500x220+$((X + 10))+$((Y + 102))" pink)"
+list="500x220+$((X + 10))+$((Y + 102))"
+invalid="$(count "$list" pink)"
+# The list shows about 11 rows: scroll it down with the mouse wheel (which selects nothing), 3
+# notches (9 rows) at a time, and look again until it no longer moves, so that every property of a
+# longer file is seen.
+listed() { "$convert" "$work/screen.png" -crop "$list" +repage -depth 8 txt:- 2> /dev/null | md5sum; }
+for _ in $(seq 50); do
+  [ "$invalid" -lt 50 ] || break
+  before="$(listed)"
+  xdotool mousemove $((X + 250)) $((Y + 200)) click --repeat 3 --delay 100 5
+  sleep 1
+  shoot
+  [ "$(listed)" != "$before" ] || break
+  invalid="$(count "$list" pink)"
+done
 [ "$invalid" -lt 50 ] || fail "the GUI marks properties of $props as invalid (red rows in the list)"
 echo "prism-gui-check: properties: loaded from $(basename -- "$props"), none marked invalid"
 
