@@ -43,7 +43,7 @@ int run_export(const std::vector<std::string>& args) {
       ("input", po::value(&input)->required(), "SCENARIO (.yaml), OUT directory or mdp.json, or a .tra file")
       ("output,o", po::value(&out_dir)->required(), "output directory")
       ("format", po::value(&formats)->default_value("all"),
-       "comma-separated: prism, props, games, explicit, dot, or all")
+       "comma-separated: prism, props, games, explicit, dot, robust, sched, or all")
       ("objectives", po::value(&objectives),
        "objectives for the property files, e.g. E_energy,P_targ,P_coll,E_duration (default: the "
        "scenario's; without a scenario, no E_duration)");
@@ -90,6 +90,7 @@ int run_export(const std::vector<std::string>& args) {
   exporters::ExportOptions options;
   options.properties.duration_objective = duration;
   options.dot.force = ab.force;
+  options.schedules = reference_fixed_schedules(mdp);  // model-sched.prism: sigma_on, sigma_off
   const exporters::ExportResult r = exporters::export_all(mdp, staged->path(), selected, options);
   staged->commit();
   for (const std::string& f : r.files) std::cout << "wrote " << staged->final_path_of(f) << "\n";

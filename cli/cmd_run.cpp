@@ -149,13 +149,12 @@ int run_run(const std::vector<std::string>& args) {
   for (const DesignPoint& p : design.points)
     write_schedule_csv(p.schedule, (out / "schedules" / (p.name + ".csv")).string());
   write_design_points_csv(design.points, (out / "design_points.csv").string());
-  // model-robust.prism with the validated schedules selectable by `sched`.
-  if (const auto& imdp = design.robust_model) {
-    std::vector<exporters::FixedSchedule> fixed;
-    for (const DesignPoint& p : design.points)
-      fixed.push_back(fixed_schedule(mdp, p.name, policy_from_schedule(mdp, p.schedule)));
-    exporters::write_robust_files(*imdp, fixed, out.string());
-  }
+  // model-robust.prism and model-sched.prism with the validated schedules selectable by `sched`.
+  std::vector<exporters::FixedSchedule> fixed;
+  for (const DesignPoint& p : design.points)
+    fixed.push_back(fixed_schedule(mdp, p.name, policy_from_schedule(mdp, p.schedule)));
+  if (const auto& imdp = design.robust_model) exporters::write_robust_files(*imdp, fixed, out.string());
+  write_run_schedule_model(mdp, fixed, design.report.front, out.string());
   const double t_solve = seconds_since(t1);
 
   // 3. Closed-loop validation of each schedule.

@@ -167,6 +167,10 @@ int run_schedule(const std::vector<std::string>& args) {
     throw InputError("command line", 0, "schedule",
                      "give exactly one of --vertex, --mix, --minimize, --maximize, --subject-to, --sigma");
   if (output.empty()) output = (fs::path(out_dir) / "schedule.csv").string();
+  if (const fs::path ext = fs::path(output).extension(); ext == ".prism" || ext == ".props")
+    throw InputError("command line", 0, "--output",
+                     "the schedule file may not end in " + ext.string() +
+                         ": the schedule-fixed PRISM model is written beside it, as FILE.prism and FILE.props");
   if (solver != "embedded" && solver != "prism")
     throw InputError("command line", 0, "--solver", "expected embedded or prism, got \"" + solver + "\"");
   if (solver == "prism" && (vm.count("vertex") || vm.count("mix") || vm.count("sigma")))
@@ -323,8 +327,12 @@ int run_schedule(const std::vector<std::string>& args) {
     write_schedule_csv(schedule, csv);
     write_file_atomically(written, solver_comment + csv.str());
   }
+  // The schedule fixed in a DTMC beside it (schedule.prism, .props), for P=? [ F "targ" ] in PRISM.
+  const auto model_files = write_schedule_model_beside(mdp, schedule, what, written);
   staged.commit();
   std::cout << "wrote " << output << "\n";
+  for (const std::string& f : model_files)
+    std::cout << "wrote " << (fs::path(output).parent_path() / fs::path(f).filename()).string() << "\n";
   return kOk;
 }
 

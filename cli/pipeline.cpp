@@ -12,6 +12,7 @@
 #include "common/input_error.h"
 #include "common/progress.h"
 #include "exporters/export_all.h"
+#include "solver/reference_schedules.h"
 
 namespace tradeoff::cli {
 
@@ -131,6 +132,7 @@ void write_all_exports(const TriangularMdp& mdp, const Scenario& sc, const std::
   options.properties.duration_objective = exporters::scenario_has_duration_objective(sc);
   exporters::ExportFormats formats = exporters::ExportFormats::all();
   formats.robust = robust;
+  options.schedules = reference_fixed_schedules(mdp);
   const auto result = exporters::export_all(mdp, out_dir, formats, options);
   for (const std::string& note : result.notes) std::cerr << "note: " << note << "\n";
 }
@@ -142,6 +144,30 @@ exporters::FixedSchedule fixed_schedule(const TriangularMdp& mdp, const std::str
     for (std::size_t c = 0; c < mdp.state(s).choices.size(); ++c) f.probability.back().push_back(policy.probability(s, c));
   }
   return f;
+}
+
+std::vector<exporters::FixedSchedule> reference_fixed_schedules(const TriangularMdp& mdp) {
+  if (!mdp.is_triangular()) return {};
+  return {fixed_schedule(mdp, "sigma_on", Policy::deterministic(mdp, sigma_on_choices(mdp))),
+          fixed_schedule(mdp, "sigma_off", Policy::deterministic(mdp, sigma_off_choices(mdp)))};
+}
+
+std::vector<std::string> write_run_schedule_model(const TriangularMdp& mdp,
+                                                  std::vector<exporters::FixedSchedule> validated,
+                                                  const ParetoFront& front, const std::string& out_dir) {
+  for (std::size_t k = 0; k < front.vertices.size(); ++k)
+    validated.push_back(fixed_schedule(mdp, fmt::format("Pareto vertex {}", k + 1),
+                                       Policy::deterministic(mdp, front.vertices[k].choice)));
+  return exporters::write_schedule_files(mdp, validated, out_dir);
+}
+
+std::vector<std::string> write_schedule_model_beside(const TriangularMdp& mdp, const Schedule& schedule,
+                                                     const std::string& name, const std::string& schedule_path) {
+  namespace fs = std::filesystem;
+  const fs::path stem = fs::path(schedule_path).replace_extension();
+  const std::vector<exporters::FixedSchedule> one = {fixed_schedule(mdp, name, policy_from_schedule(mdp, schedule))};
+  const fs::path dir = stem.has_parent_path() ? stem.parent_path() : fs::path(".");
+  return exporters::write_schedule_files(mdp, one, dir.string(), stem.filename().string(), /*selectable=*/false);
 }
 
 void print_abstraction_summary(std::ostream& out, const Scenario& sc, const TriangularMdp& mdp,

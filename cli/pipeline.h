@@ -12,7 +12,9 @@
 #include "abstraction/triangular_mdp.h"
 #include "cli/options.h"
 #include "exporters/robust_model_writer.h"
+#include "solver/pareto_front.h"
 #include "solver/policy.h"
+#include "solver/schedule.h"
 
 namespace tradeoff::cli {
 
@@ -45,12 +47,28 @@ TriangularMdp abstract_scenario(const Scenario& sc, const AbstractionOptions& ab
 // creating the output directory so that a refused run leaves no file behind.
 void check_abstraction_memory(const Scenario& sc, const AbstractionOptions& ab);
 
-// Every model format of exporters/ into OUT (model.prism, model.props, games, explicit, dot and,
-// unless `robust` is false, the interval MDP; `run` writes that one itself, with its schedules).
+// Every model format of exporters/ into OUT (model.prism, model.props, games, explicit, dot,
+// model-sched.prism with sigma_on and sigma_off and, unless `robust` is false, the interval MDP;
+// `run` writes that one itself, with its schedules, and rewrites model-sched.prism with them).
 void write_all_exports(const TriangularMdp& mdp, const Scenario& sc, const std::string& out_dir, bool robust = true);
 
 // A schedule as the robust model writer takes it (its probabilities per state and choice).
 exporters::FixedSchedule fixed_schedule(const TriangularMdp& mdp, const std::string& name, const Policy& policy);
+
+// The schedules of model-sched.prism that need no front: sigma_on, sigma_off (sched = 1, 2); none
+// for a general MDP.
+std::vector<exporters::FixedSchedule> reference_fixed_schedules(const TriangularMdp& mdp);
+
+// `run`'s model-sched.prism: its validated schedules (sched = 1.. as in model-robust.prism), then
+// each vertex of the front as "Pareto vertex K" (K as in pareto.csv). Returns the files' paths.
+std::vector<std::string> write_run_schedule_model(const TriangularMdp& mdp,
+                                                  std::vector<exporters::FixedSchedule> validated,
+                                                  const ParetoFront& front, const std::string& out_dir);
+
+// `schedule`'s DTMC of the schedule it wrote to schedule_path (.csv): <stem>.prism and <stem>.props
+// beside it, for PRISM's P=? / R=? queries. Returns their paths.
+std::vector<std::string> write_schedule_model_beside(const TriangularMdp& mdp, const Schedule& schedule,
+                                                     const std::string& name, const std::string& schedule_path);
 
 // --held-out: a second MDP of the same scenario and particle count on independent random streams,
 // written as OUT/mdp-held-out.json, on which the chosen schedules are evaluated again

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "abstraction/interval_mdp.h"
+#include "common/atomic_file.h"
 #include "common/input_error.h"
 #include "exporters/explicit_writer.h"
 #include "exporters/prism_model_writer.h"
@@ -13,7 +14,7 @@ namespace tradeoff::exporters {
 
 ExportFormats ExportFormats::all() {
   ExportFormats f;
-  f.prism = f.props = f.games = f.explicit_files = f.dot = f.robust = true;
+  f.prism = f.props = f.games = f.explicit_files = f.dot = f.robust = f.sched = true;
   f.dot_only_if_small = true;
   return f;
 }
@@ -42,9 +43,12 @@ ExportFormats ExportFormats::parse(const std::string& list, const std::string& o
       f.dot_only_if_small = false;
     } else if (item == "robust") {
       f.robust = true;
+    } else if (item == "sched") {
+      f.sched = true;
     } else {
       throw InputError("command line", 0, option,
-                       "unknown format \"" + item + "\" (expected prism, props, games, explicit, dot, robust or all)");
+                       "unknown format \"" + item +
+                           "\" (expected prism, props, games, explicit, dot, robust, sched or all)");
     }
   }
   if (!any) throw InputError("command line", 0, option, "no format given (expected e.g. all or prism,props)");
@@ -60,6 +64,24 @@ bool has_duration_objective(const std::vector<std::string>& objectives) {
 bool scenario_has_duration_objective(const Scenario& scenario) {
   if (scenario.objectives.empty()) return scenario.model == RobotModel::linear2d;
   return has_duration_objective(scenario.objectives);
+}
+
+std::vector<std::string> write_schedule_files(const TriangularMdp& mdp, const std::vector<FixedSchedule>& schedules,
+                                              const std::string& out_dir, const std::string& stem, bool selectable) {
+  namespace fs = std::filesystem;
+  const std::string model = (fs::path(out_dir) / (stem + ".prism")).string();
+  const std::string props = (fs::path(out_dir) / (stem + ".props")).string();
+  {
+    AtomicFile f(model);
+    write_schedule_model(mdp, schedules, f.stream(), selectable);
+    f.commit();
+  }
+  {
+    AtomicFile f(props);
+    write_schedule_props(mdp, f.stream());
+    f.commit();
+  }
+  return {model, props};
 }
 
 ExportResult export_all(const TriangularMdp& mdp, const std::string& out_dir,
@@ -109,6 +131,14 @@ ExportResult export_all(const TriangularMdp& mdp, const std::string& out_dir,
     } else {
       result.notes.push_back("model-robust.prism not written: the MDP carries no counts or no reward spread "
                              "(abstract the scenario again)");
+    }
+  }
+  if (formats.sched) {
+    if (!options.schedules.empty()) {
+      for (const std::string& f : write_schedule_files(mdp, options.schedules, out_dir)) result.files.push_back(f);
+    } else {
+      result.notes.push_back("model-sched.prism not written: no schedule to fix (sigma_on and sigma_off need the "
+                             "triangular MDP of an abstraction)");
     }
   }
   return result;

@@ -7,7 +7,10 @@
 #include <iosfwd>
 #include <string>
 
+#include <vector>
+
 #include "abstraction/triangular_mdp.h"
+#include "exporters/fixed_schedule.h"
 
 namespace tradeoff::exporters {
 
@@ -21,6 +24,14 @@ void write_prism_model(const TriangularMdp& mdp, std::ostream& out,
                        PrismModelType type = PrismModelType::mdp);
 void write_prism_model(const TriangularMdp& mdp, const std::string& path,
                        PrismModelType type = PrismModelType::mdp);  // atomic
+
+// model-sched.prism: the DTMC of model.prism with a schedule fixed (same states, labels, formulas
+// and reward structures), for P=? / R=? queries of that schedule. selectable: `const int sched;`
+// picks one of `schedules` (1-based; PRISM refuses other values); otherwise the one schedule given,
+// with sched defined as 1. A randomized choice is one [mix] step of weighted probabilities and
+// rewards. Throws std::invalid_argument on no schedule or one that does not fit the MDP.
+void write_schedule_model(const TriangularMdp& mdp, const std::vector<FixedSchedule>& schedules, std::ostream& out,
+                          bool selectable = true);
 
 // The PRISM model has one more state than the MDP (SINK) when some absorbing state has a
 // self-loop; SINK's index is then mdp.state_count().

@@ -27,6 +27,15 @@ class PropList {
 
 }  // namespace
 
+bool mdp_has_durations(const TriangularMdp& mdp) {
+  for (const MdpState& st : mdp.states())
+    for (const Choice& c : st.choices)
+      if (c.duration_s != 0.0) return true;
+  return false;
+}
+
+int example_waypoint(const TriangularMdp& mdp) { return (mdp.waypoints() + 1) / 2; }
+
 void write_prism_props(const TriangularMdp& mdp, std::ostream& out, const PropertyOptions& o) {
   const std::string pt = format_double(o.p_targ_min), pc = format_double(o.p_coll_max);
   out << "// PRISM properties for model.prism: open both in the PRISM GUI, or run\n"
@@ -54,12 +63,24 @@ void write_prism_props(const TriangularMdp& mdp, std::ostream& out, const Proper
   p.add("minimum P_coll", "Pmin=? [ F \"coll\" ]");
   p.add("minimum E_energy [J], whatever the outcome", "multi(R{\"energy\"}min=? [ C ])");
   p.add("minimum expected localization energy E_energy_loc [J]", "multi(R{\"energy_loc\"}min=? [ C ])");
-  if (o.duration_objective) {
+  if (o.duration_objective || mdp_has_durations(mdp)) {
     p.add("minimum E_duration [s]", "multi(R{\"duration\"}min=? [ C ])");
     p.add("Pareto curve, E_energy (min) vs E_duration (min)",
           "multi(R{\"energy\"}min=? [ C ], R{\"duration\"}min=? [ C ])");
     // PRISM refuses two min/max objectives together with P>= / P<= bounds, so the constrained
     // energy-duration trade-off is left to the 4-objective set of model-games.props.
+  }
+  if (mdp.is_triangular()) {
+    // The waypoint formulas of model.prism; a literal k, because an undefined constant here would
+    // stop PRISM from running the whole file without -const.
+    const std::string k = std::to_string(example_waypoint(mdp));
+    const std::string other = "another k: edit it, or run -pf 'const int k; Pmax=? [ wp<k U \"coll\" ]' -const k=1:" +
+                              std::to_string(mdp.waypoints());
+    p.add("largest probability of a collision before waypoint " + k +
+              " (on a step that starts before it);\n// " + other,
+          "Pmax=? [ wp<" + k + " U \"coll\" ]");
+    p.add("smallest probability of a collision before waypoint " + k, "Pmin=? [ wp<" + k + " U \"coll\" ]");
+    p.add("largest probability of being localized at waypoint " + k, "Pmax=? [ F (wp=" + k + " & \"localized\") ]");
   }
 }
 
@@ -93,6 +114,27 @@ void write_games_props(const TriangularMdp& mdp, std::ostream& out, const Proper
         "<<robot>> (R{\"targ_r\"}>=" + pt + " [ C ] & R{\"coll_r\"}<=" + pc + " [ C ])");
   p.add("single-objective check: maximum P_targ (equals property 6 of model.props)",
         "<<robot>> Pmax=? [ F \"targ\" ]");
+}
+
+void write_schedule_props(const TriangularMdp& mdp, std::ostream& out) {
+  out << "// PRISM properties for a schedule-fixed model (model-sched.prism, a DTMC): run\n"
+         "//   prism model-sched.prism model-sched.props -const sched=K    (K: a schedule of its header)\n";
+  provenance(mdp, out);
+  out << "// Under one schedule there is nothing to optimize: P=? and R=? give that schedule's values,\n"
+         "// E_energy = R{\"energy\"}=? [ C ] in J, P_targ = P=? [ F \"targ\" ], P_coll = P=? [ F \"coll\" ].\n";
+  PropList p(out);
+  p.add("P_targ", "P=? [ F \"targ\" ]");
+  p.add("P_coll", "P=? [ F \"coll\" ]");
+  p.add("E_energy [J]", "R{\"energy\"}=? [ C ]");
+  p.add("E_energy_loc [J]", "R{\"energy_loc\"}=? [ C ]");
+  if (mdp_has_durations(mdp)) p.add("E_duration [s]", "R{\"duration\"}=? [ C ]");
+  if (mdp.is_triangular()) {
+    const std::string k = std::to_string(example_waypoint(mdp));
+    p.add("probability of a collision before waypoint " + k + " (on a step that starts before it);\n// another k: edit it, "
+          "or run -pf 'const int k; P=? [ wp<k U \"coll\" ]' -const k=1:" + std::to_string(mdp.waypoints()),
+          "P=? [ wp<" + k + " U \"coll\" ]");
+    p.add("probability of being localized at waypoint " + k, "P=? [ F (wp=" + k + " & \"localized\") ]");
+  }
 }
 
 void write_prism_props(const TriangularMdp& mdp, const std::string& path, const PropertyOptions& o) {

@@ -6,6 +6,7 @@
 
 #include "abstraction/window_gap.h"
 #include "common/atomic_file.h"
+#include "exporters/state_formulas.h"
 #include "exporters/text_format.h"
 
 namespace tradeoff::exporters {
@@ -52,19 +53,24 @@ void write_robust_model(const IntervalMdp& imdp, const std::vector<FixedSchedule
          "// reached have [0,1] on every outcome and the largest reward bound of the model.\n"
          "// Rewards are the upper bounds of the reward means.\n"
          "//\n"
-         "// The constant sched selects what is model-checked (give it with -const sched=K, or in the GUI):\n"
+         "// The constant sched selects what is model-checked (give it with -const sched=K, or in the GUI;\n"
+         "// PRISM refuses any value not listed here):\n"
          "//   0: every action free, the interval MDP itself (robust optima over all schedules);\n";
   for (std::size_t k = 0; k < schedules.size(); ++k)
     out << "//   " << k + 1 << ": the schedule " << schedules[k].name
         << " alone: at each state an exact pick step (variable a) chooses the action\n"
            "//      with the schedule's probabilities, then the action's interval step follows.\n";
-  out << "\nmdp\n\nconst int sched;\n\n";
+  out << "\nmdp\n\nconst int sched;  // "
+      << (schedules.empty() ? std::string("0 only: this file fixes no schedule (`tradeoff run` writes one that does)")
+                            : "0.." + std::to_string(schedules.size()) + " (see above)")
+      << "\nconst int SCHEDULES = " << schedules.size() << ";\n\n";
   for (StateId s = 0; s < mdp.state_count(); ++s) {
     const std::string c = state_constant_name(mdp.state(s).kind);
     if (!c.empty()) out << "const int " << c << " = " << s << ";  // " << state_name(mdp, s) << "\n";
   }
   out << "\nmodule mission\n";
-  out << "  s : [0.." << mdp.state_count() - 1 << "] init " << mdp.initial() << ";\n";
+  out << "  s : [0..(sched>=0 & sched<=SCHEDULES ? " << mdp.state_count() - 1 << " : -1)] init " << mdp.initial()
+      << ";  // sched outside 0..SCHEDULES empties this range: PRISM stops with \"Invalid range\"\n";
   out << "  a : [0.." << most_choices(mdp) << "] init 0;  // 0: deciding; k: choice k picked (sched > 0)\n";
   if (is_bounded(mdp))
     out << "  // The states beyond the window are not listed: no transition reaches them.\n";
@@ -105,7 +111,9 @@ void write_robust_model(const IntervalMdp& imdp, const std::vector<FixedSchedule
     }
   }
   out << "endmodule\n\n";
-  out << "label \"coll\" = s=COLL;\nlabel \"targ\" = s=TARG;\nlabel \"done\" = s=COLL | s=TARG | s=FREE;\n\n";
+  out << "label \"coll\" = s=COLL;\nlabel \"targ\" = s=TARG;\n\n";
+  write_state_formulas(mdp, out);
+  out << "\n";
   const char* names[3] = {"energy", "energy_loc", "duration"};
   const char* what[3] = {"energy [J]", "energy of the localization module [J]", "duration [s]"};
   for (std::size_t r = 0; r < 3; ++r) {

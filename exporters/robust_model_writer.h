@@ -10,14 +10,9 @@
 
 #include "abstraction/interval_mdp.h"
 #include "abstraction/triangular_mdp.h"
+#include "exporters/fixed_schedule.h"
 
 namespace tradeoff::exporters {
-
-// A memoryless schedule as probabilities per state and choice index (the MDP's own order).
-struct FixedSchedule {
-  std::string name;
-  std::vector<std::vector<double>> probability;  // [state id][choice index]
-};
 
 // sched = 0: every action is free (the interval MDP); sched = k >= 1: schedules[k-1] is taken,
 // a randomized choice as an exact pick step before the action's interval step.

@@ -4,8 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <sstream>
 
 #include "common/input_error.h"
+#include "exporters/prism_model_writer.h"
 #include "golden_files.h"
 #include "sample_mdp.h"
 
@@ -22,7 +24,9 @@ TEST(ExportFormats, ParsesListsAndAll) {
   EXPECT_FALSE(f.props || f.games || f.dot);
   const ExportFormats a = ExportFormats::parse("all");
   EXPECT_TRUE(a.prism && a.props && a.games && a.explicit_files && a.dot && a.dot_only_if_small && a.robust);
+  EXPECT_TRUE(a.sched);
   EXPECT_TRUE(ExportFormats::parse("robust").robust);
+  EXPECT_TRUE(ExportFormats::parse("sched").sched);
   EXPECT_FALSE(ExportFormats::parse("dot").dot_only_if_small);
   EXPECT_THAT([] { ExportFormats::parse("prism,storm"); },
               ::testing::ThrowsMessage<InputError>(HasSubstr("unknown format \"storm\"")));
@@ -40,10 +44,35 @@ TEST(ExportAll, WritesEveryFormatAndTheSameBytesAsTheSingleWriters) {
     EXPECT_EQ(fs::path(r.files[k]).filename().string(), names[k]);
     test::expect_golden("small", names[k], test::read_file(r.files[k]));
   }
-  // The hand-made MDP has rewards but no spread: no interval MDP, and a note says why.
-  ASSERT_EQ(r.notes.size(), 1u);
+  // The hand-made MDP has rewards but no spread: no interval MDP, and a note says why; no schedule
+  // was given, so no schedule-fixed model either.
+  ASSERT_EQ(r.notes.size(), 2u);
   EXPECT_THAT(r.notes[0], HasSubstr("model-robust.prism not written"));
+  EXPECT_THAT(r.notes[1], HasSubstr("model-sched.prism not written"));
   EXPECT_FALSE(fs::exists(dir + "/model-robust.prism"));
+  EXPECT_FALSE(fs::exists(dir + "/model-sched.prism"));
+}
+
+TEST(ExportAll, WritesTheScheduleFixedModelOfTheGivenSchedules) {
+  const TriangularMdp mdp = test::small_mdp();
+  ExportOptions o;
+  FixedSchedule first{"first choices", {}};
+  for (const MdpState& st : mdp.states()) {
+    first.probability.emplace_back(st.choices.size(), 0.0);
+    first.probability.back()[0] = 1.0;
+  }
+  o.schedules = {first};
+  const std::string dir = test::temp_dir("sched");
+  const ExportResult r = export_all(mdp, dir, ExportFormats::parse("sched"), o);
+  ASSERT_EQ(r.files.size(), 2u);
+  EXPECT_EQ(fs::path(r.files[0]).filename(), "model-sched.prism");
+  EXPECT_EQ(fs::path(r.files[1]).filename(), "model-sched.props");
+  std::ostringstream model, props;
+  write_schedule_model(mdp, o.schedules, model);
+  write_schedule_props(mdp, props);
+  EXPECT_EQ(test::read_file(r.files[0]), model.str());
+  EXPECT_EQ(test::read_file(r.files[1]), props.str());
+  EXPECT_TRUE(r.notes.empty());
 }
 
 TEST(ExportAll, SkipsTheDrawingOfALargeModelWithANoteButRefusesWhenAskedForIt) {
@@ -57,8 +86,9 @@ TEST(ExportAll, SkipsTheDrawingOfALargeModelWithANoteButRefusesWhenAskedForIt) {
   const std::string dir = test::temp_dir("big");
   const ExportResult r = export_all(big, dir);
   EXPECT_FALSE(fs::exists(dir + "/model.dot"));
-  ASSERT_EQ(r.notes.size(), 1u);
+  ASSERT_EQ(r.notes.size(), 2u);
   EXPECT_THAT(r.notes[0], HasSubstr("model.dot not written: the MDP has 234 states"));
+  EXPECT_THAT(r.notes[1], HasSubstr("model-sched.prism not written"));
   const std::string dir2 = test::temp_dir("big2");
   EXPECT_THAT([&] { export_all(big, dir2, ExportFormats::parse("prism,dot")); },
               ::testing::ThrowsMessage<InputError>(HasSubstr("pass --force")));

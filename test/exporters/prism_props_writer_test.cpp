@@ -39,7 +39,7 @@ TEST(PrismPropsWriter, MatchesGoldenFiles) {
 
 TEST(PrismPropsWriter, PrismPropertiesAreTheDocumentedQueries) {
   const auto p = properties(props(false, false));
-  ASSERT_EQ(p.size(), 9u);
+  ASSERT_EQ(p.size(), 14u);
   EXPECT_EQ(p[0], "multi(R{\"energy\"}min=? [ C ], Pmax=? [ F \"targ\" ])");
   EXPECT_EQ(p[1], "multi(R{\"energy\"}min=? [ C ], Pmin=? [ F \"coll\" ])");
   EXPECT_EQ(p[2], "multi(Pmax=? [ F \"targ\" ], Pmin=? [ F \"coll\" ])");
@@ -48,7 +48,38 @@ TEST(PrismPropsWriter, PrismPropertiesAreTheDocumentedQueries) {
   EXPECT_EQ(p[5], "Pmax=? [ F \"targ\" ]");
   EXPECT_EQ(p[6], "Pmin=? [ F \"coll\" ]");
   EXPECT_EQ(p[7], "multi(R{\"energy\"}min=? [ C ])");
-  EXPECT_EQ(properties(props(false, true)).size(), 11u);
+  // The waypoint properties over model.prism's formulas, at the middle waypoint (n = 2: k = 1).
+  EXPECT_EQ(p[11], "Pmax=? [ wp<1 U \"coll\" ]");
+  EXPECT_EQ(p[12], "Pmin=? [ wp<1 U \"coll\" ]");
+  EXPECT_EQ(p[13], "Pmax=? [ F (wp=1 & \"localized\") ]");
+  EXPECT_EQ(properties(props(false, true)), p);  // the duration objective adds nothing to model.props
+}
+
+// The small MDP's choices take time, so model.props asks for E_duration even when the duration is
+// not an objective; an MDP without durations (e.g. explicit files without a duration reward) does not.
+TEST(PrismPropsWriter, DurationPropertiesWheneverTheMdpHasDurations) {
+  const auto p = properties(props(false, false));
+  EXPECT_EQ(p[9], "multi(R{\"duration\"}min=? [ C ])");
+  EXPECT_EQ(p[10], "multi(R{\"energy\"}min=? [ C ], R{\"duration\"}min=? [ C ])");
+  TriangularMdp timeless = test::small_mdp();
+  for (StateId s = 0; s < timeless.state_count(); ++s)
+    for (Choice& c : timeless.state(s).choices) c.duration_s = 0.0;
+  EXPECT_FALSE(mdp_has_durations(timeless));
+  EXPECT_TRUE(mdp_has_durations(test::small_mdp()));
+  std::ostringstream out;
+  write_prism_props(timeless, out);
+  const auto q = properties(out.str());
+  ASSERT_EQ(q.size(), 12u);
+  for (const auto& line : q) EXPECT_EQ(line.find("duration"), std::string::npos) << line;
+}
+
+TEST(PrismPropsWriter, ScheduleModelPropertiesAreThePlainQueries) {
+  std::ostringstream out;
+  write_schedule_props(test::small_mdp(), out);
+  const auto p = properties(out.str());
+  EXPECT_EQ(p, (std::vector<std::string>{"P=? [ F \"targ\" ]", "P=? [ F \"coll\" ]", "R{\"energy\"}=? [ C ]",
+                                         "R{\"energy_loc\"}=? [ C ]", "R{\"duration\"}=? [ C ]",
+                                         "P=? [ wp<1 U \"coll\" ]", "P=? [ F (wp=1 & \"localized\") ]"}));
 }
 
 TEST(PrismPropsWriter, EveryPropertyHasANumberedComment) {

@@ -20,6 +20,12 @@
 #include "common/progress.h"
 #include "exporters/explicit_reader.h"
 #include "exporters/export_all.h"
+#include "exporters/prism_model_writer.h"
+#include "exporters/prism_props_writer.h"
+#include "solver/mixture.h"
+#include "solver/pareto_front.h"
+#include "solver/policy.h"
+#include "solver/reference_schedules.h"
 #include "golden_files.h"
 #include "reference_values.h"
 #include "sample_mdp.h"
@@ -82,6 +88,35 @@ std::vector<std::string> results(const std::string& log) {
 
 double number(const std::string& result) { return std::stod(result.substr(0, result.find(' '))); }
 
+// "Collision before waypoint k", computed on the MDP without PRISM: the probability of reaching
+// coll from a decision state s_i^j with i < k through such states only (a step out of one of them
+// may jump past k, sbo, and still counts). `policy` fixes the choices, else the optimum `opt`.
+double collision_before(const TriangularMdp& mdp, int k, test::Optimum opt, const Policy* policy = nullptr) {
+  std::vector<double> v(mdp.state_count(), 0.0);
+  for (StateId s = static_cast<StateId>(mdp.state_count()); s-- > 0;) {  // targets have larger indices
+    const MdpState& st = mdp.state(s);
+    if (s == mdp.coll()) v[s] = 1.0;
+    if (st.kind != StateKind::decision || st.i >= k) continue;
+    double best = opt == test::Optimum::max ? -1.0 : 2.0, mixed = 0.0;
+    for (std::size_t c = 0; c < st.choices.size(); ++c) {
+      double x = 0.0;
+      for (const Transition& t : st.choices[c].transitions) x += t.probability * v[t.target];
+      best = opt == test::Optimum::max ? std::max(best, x) : std::min(best, x);
+      if (policy) mixed += policy->probability(s, c) * x;
+    }
+    v[s] = policy ? mixed : best;
+  }
+  return v[mdp.initial()];
+}
+
+// The values of the property file's first property for k = 0..n (PRISM's -const k=0:n runs them
+// in that order).
+std::vector<double> numbers(const std::vector<std::string>& r) {
+  std::vector<double> out;
+  for (const std::string& x : r) out.push_back(number(x));
+  return out;
+}
+
 const TriangularMdp& tiny_mdp() {
   static const TriangularMdp mdp = [] {
     Progress::set_enabled(false);
@@ -124,7 +159,7 @@ TEST_P(RealPrism, EveryPropertyRunsAndSingleObjectivesMatchTheBackwardPass) {
   const std::string log = run_prism(prism, dir, {"model.prism", "model.props"});
   EXPECT_THAT(error_lines(log), ::testing::IsEmpty()) << log;
   const auto r = results(log);
-  ASSERT_EQ(r.size(), GetParam().duration ? 11u : 9u) << log;
+  ASSERT_EQ(r.size(), 14u) << log;  // every case's MDP has durations: properties 10 and 11 too
   const TriangularMdp& mdp = GetParam().mdp();
   using test::Optimum;
   const StateId none = static_cast<StateId>(mdp.state_count());
@@ -132,9 +167,12 @@ TEST_P(RealPrism, EveryPropertyRunsAndSingleObjectivesMatchTheBackwardPass) {
   EXPECT_NEAR(number(r[6]), test::optimal_value(mdp, mdp.coll(), Optimum::min), 1e-9);
   EXPECT_NEAR(number(r[7]), test::optimal_value(mdp, none, Optimum::min, test::energy_of), 1e-9);
   EXPECT_NEAR(number(r[8]), test::optimal_value(mdp, none, Optimum::min, test::energy_loc_of), 1e-9);
-  if (GetParam().duration) {
-    EXPECT_NEAR(number(r[9]), test::optimal_value(mdp, none, Optimum::min, test::duration_of), 1e-9);
-  }
+  EXPECT_NEAR(number(r[9]), test::optimal_value(mdp, none, Optimum::min, test::duration_of), 1e-9);
+  // The waypoint properties at k = (n+1)/2, over the formulas wp and "localized".
+  const int k = example_waypoint(mdp);
+  EXPECT_NEAR(number(r[11]), collision_before(mdp, k, Optimum::max), 1e-9);
+  EXPECT_NEAR(number(r[12]), collision_before(mdp, k, Optimum::min), 1e-9);
+  EXPECT_NEAR(number(r[13]), test::optimal_value(mdp, mdp.decision_state(k, k), Optimum::max), 1e-9);
   // The P and the one-shot-reward encodings of the constrained query agree (both may be NaN).
   if (r[3] == "NaN" || r[4] == "NaN")
     EXPECT_EQ(r[3], r[4]);
@@ -206,6 +244,117 @@ TEST_P(RealPrism, PrismGamesComputesTheParetoSetsAndTheSingleObjective) {
       EXPECT_NEAR(number(r[0]), test::optimal_value(GetParam().mdp(), GetParam().mdp().targ(), test::Optimum::max), 1e-9);
     }
   }
+}
+
+// "Collision before waypoint k" for every k, as a PRISM user types it over the formula wp, in the
+// MDP (Pmax, Pmin) against the backward pass over the states with i < k.
+TEST_P(RealPrism, CollisionBeforeEveryWaypointMatchesTheBackwardPass) {
+  const std::string prism = find_prism(false);
+  if (prism.empty()) TRADEOFF_SKIP_WITHOUT_PRISM("PRISM not found: set TRADEOFF_PRISM to its bin/prism (or put it in PATH)");
+  const std::string dir = export_to("waypoints");
+  const TriangularMdp& mdp = GetParam().mdp();
+  const int n = mdp.waypoints();
+  std::ofstream(dir + "/waypoints.props") << "const int k;\nPmax=? [ wp<k U \"coll\" ]\nPmin=? [ wp<k U \"coll\" ]\n";
+  const std::string log = run_prism(prism, dir, {"model.prism", "waypoints.props", "-const", "k=0:" + std::to_string(n + 1)});
+  EXPECT_THAT(error_lines(log), ::testing::IsEmpty()) << log;
+  const auto r = numbers(results(log));
+  ASSERT_EQ(r.size(), 2u * (n + 2)) << log;
+  bool some_positive = false;
+  for (int k = 0; k <= n + 1; ++k) {
+    EXPECT_NEAR(r[k], collision_before(mdp, k, test::Optimum::max), 1e-9) << "Pmax, k=" << k;
+    EXPECT_NEAR(r[n + 2 + k], collision_before(mdp, k, test::Optimum::min), 1e-9) << "Pmin, k=" << k;
+    some_positive = some_positive || r[k] > 0.0;
+  }
+  EXPECT_TRUE(some_positive) << "the case should collide before some waypoint";
+  // Past the last waypoint it is every collision.
+  EXPECT_NEAR(r[n + 1], test::optimal_value(mdp, mdp.coll(), test::Optimum::max), 1e-9);
+}
+
+// The schedules the case's model-sched.prism fixes: sigma_on, sigma_off and a randomized mixture
+// of the first and last Pareto vertices of (P_targ, P_coll, E_energy).
+std::vector<std::pair<std::string, Policy>> schedules_of(const TriangularMdp& mdp) {
+  const ParetoFront front = compute_pareto_front(mdp, {Objective::p_targ, Objective::p_coll, Objective::e_energy});
+  return {{"sigma_on", Policy::deterministic(mdp, sigma_on_choices(mdp))},
+          {"sigma_off", Policy::deterministic(mdp, sigma_off_choices(mdp))},
+          {"mixed", mixture_policy(mdp, {front.vertices.front().choice, front.vertices.back().choice}, {0.3, 0.7})}};
+}
+
+FixedSchedule fixed(const TriangularMdp& mdp, const std::string& name, const Policy& p) {
+  FixedSchedule f{name, {}};
+  for (StateId s = 0; s < mdp.state_count(); ++s) {
+    f.probability.emplace_back();
+    for (std::size_t c = 0; c < mdp.state(s).choices.size(); ++c) f.probability.back().push_back(p.probability(s, c));
+  }
+  return f;
+}
+
+// model-sched.prism under each sched value gives that schedule's values as the embedded
+// evaluation does (P_targ, P_coll, E_energy, E_energy_loc, E_duration), and its waypoint property
+// the backward pass under the schedule; values of sched that name no schedule are refused.
+TEST_P(RealPrism, ScheduleFixedModelGivesTheSchedulesValues) {
+  const std::string prism = find_prism(false);
+  if (prism.empty()) TRADEOFF_SKIP_WITHOUT_PRISM("PRISM not found: set TRADEOFF_PRISM to its bin/prism (or put it in PATH)");
+  const TriangularMdp& mdp = GetParam().mdp();
+  const auto schedules = schedules_of(mdp);
+  bool randomized = false;
+  for (StateId s = 0; s < mdp.state_count(); ++s) randomized = randomized || !schedules[2].second.is_deterministic(s);
+  ASSERT_TRUE(randomized) << "the mixture should randomize somewhere";
+  std::vector<FixedSchedule> files;
+  for (const auto& [name, p] : schedules) files.push_back(fixed(mdp, name, p));
+  const std::string dir = test::temp_dir(std::string("prism-sched-") + GetParam().name);
+  write_schedule_files(mdp, files, dir);
+  const int k = example_waypoint(mdp);
+  for (std::size_t K = 1; K <= schedules.size(); ++K) {
+    const Policy& p = schedules[K - 1].second;
+    const std::string log = run_prism(prism, dir, {"model-sched.prism", "model-sched.props", "-const", "sched=" + std::to_string(K)});
+    EXPECT_THAT(error_lines(log), ::testing::IsEmpty()) << log;
+    const auto r = numbers(results(log));
+    ASSERT_EQ(r.size(), 7u) << log;
+    const ObjectiveValues v = evaluate_policy(mdp, p);
+    const std::string what = schedules[K - 1].first;
+    EXPECT_NEAR(r[0], v.p_targ, 1e-9) << what;
+    EXPECT_NEAR(r[1], v.p_coll, 1e-9) << what;
+    EXPECT_NEAR(r[2], v.energy_j, 1e-9 * std::max(1.0, v.energy_j)) << what;
+    EXPECT_NEAR(r[3], v.energy_loc_j, 1e-9 * std::max(1.0, v.energy_loc_j)) << what;
+    EXPECT_NEAR(r[4], v.duration_s, 1e-9 * std::max(1.0, v.duration_s)) << what;
+    EXPECT_NEAR(r[5], collision_before(mdp, k, test::Optimum::max, &p), 1e-9) << what;
+  }
+  for (const std::string& bad : std::vector<std::string>{"0", std::to_string(schedules.size() + 1), "-1"}) {
+    const std::string log = run_prism(prism, dir, {"model-sched.prism", "model-sched.props", "-const", "sched=" + bad});
+    EXPECT_THAT(error_lines(log), ::testing::Contains(::testing::HasSubstr("Invalid range"))) << "sched=" << bad << "\n" << log;
+    EXPECT_THAT(results(log), ::testing::IsEmpty()) << "sched=" << bad;
+  }
+  // A one-schedule file (`tradeoff schedule`) defines sched, so that any -const sched is refused.
+  write_schedule_files(mdp, {files[2]}, dir, "one", /*selectable=*/false);
+  const std::string one = run_prism(prism, dir, {"one.prism", "one.props", "-prop", "1"});
+  EXPECT_THAT(error_lines(one), ::testing::IsEmpty()) << one;
+  ASSERT_EQ(results(one).size(), 1u) << one;
+  EXPECT_NEAR(number(results(one)[0]), evaluate_policy(mdp, schedules[2].second).p_targ, 1e-9);
+  const std::string one_bad = run_prism(prism, dir, {"one.prism", "one.props", "-prop", "1", "-const", "sched=2"});
+  EXPECT_THAT(error_lines(one_bad), ::testing::Contains(::testing::HasSubstr("already been defined"))) << one_bad;
+}
+
+// The models without schedules refuse a sched value instead of answering for another model:
+// model.prism and model-games.prism define sched = 0, and model-robust.prism as `export` writes it
+// (no schedules) allows 0 alone.
+TEST(UnknownSchedule, IsRefusedByEveryModelFile) {
+  const std::string prism = find_prism(false);
+  if (prism.empty()) TRADEOFF_SKIP_WITHOUT_PRISM("PRISM not found: set TRADEOFF_PRISM to its bin/prism (or put it in PATH)");
+  const std::string dir = test::temp_dir("prism-unknown-sched");
+  export_all(tiny_mdp(), dir, ExportFormats::all(), ExportOptions{});
+  const std::string mdp_log = run_prism(prism, dir, {"model.prism", "model.props", "-prop", "6", "-const", "sched=1"});
+  EXPECT_THAT(error_lines(mdp_log), ::testing::Contains(::testing::HasSubstr("\"sched\" has already been defined"))) << mdp_log;
+  EXPECT_THAT(results(mdp_log), ::testing::IsEmpty());
+  const std::string robust_bad = run_prism(prism, dir, {"model-robust.prism", "model-robust.props", "-prop", "1", "-const", "sched=1"});
+  EXPECT_THAT(error_lines(robust_bad), ::testing::Contains(::testing::HasSubstr("Invalid range"))) << robust_bad;
+  EXPECT_THAT(results(robust_bad), ::testing::IsEmpty());
+  const std::string robust = run_prism(prism, dir, {"model-robust.prism", "model-robust.props", "-prop", "1", "-const", "sched=0"});
+  EXPECT_THAT(error_lines(robust), ::testing::IsEmpty()) << robust;
+  EXPECT_EQ(results(robust).size(), 1u) << robust;
+  const std::string games = find_prism(true);
+  if (games.empty()) return;  // PRISM-games' check of model-games.prism is optional here
+  const std::string games_log = run_prism(games, dir, {"model-games.prism", "model-games.props", "-prop", "5", "-const", "sched=1"});
+  EXPECT_THAT(error_lines(games_log), ::testing::Contains(::testing::HasSubstr("already been defined"))) << games_log;
 }
 
 // The shipped 300-waypoint patrol, bounded by its automatic window (docs/semantics.md): its

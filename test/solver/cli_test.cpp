@@ -77,6 +77,15 @@ TEST(SolverCli, ScheduleForAQueryEvaluatesBack) {
   ASSERT_EQ(run("pareto " + dir.string(), &out), 0) << out;
   EXPECT_NE(out.find("sigma_on"), std::string::npos);
   ASSERT_EQ(run("schedule " + dir.string() + " --vertex 1", &out), 0) << out;
+  // Beside schedule.csv, the DTMC that fixes it for PRISM, with sched defined (no other is accepted).
+  const std::string fixed = read(dir / "schedule.prism");
+  EXPECT_NE(fixed.find("\ndtmc\n"), std::string::npos);
+  EXPECT_NE(fixed.find("const int sched = 1;"), std::string::npos);
+  EXPECT_NE(fixed.find("//   1: Pareto vertex 1 of "), std::string::npos);
+  EXPECT_NE(read(dir / "schedule.props").find("P=? [ F \"targ\" ]"), std::string::npos);
+  EXPECT_NE(out.find("schedule.prism"), std::string::npos) << out;
+  EXPECT_EQ(run("schedule " + dir.string() + " --vertex 1 -o " + (dir / "s.prism").string(), &out), 2);
+  EXPECT_FALSE(fs::exists(dir / "s.prism"));
   ASSERT_EQ(run("schedule " + dir.string() + " --minimize E_energy --subject-to \"P_targ>=0.9\"", &out), 0) << out;
   const Schedule s = read_schedule_csv((dir / "schedule.csv").string());
   const ObjectiveValues v = evaluate_schedule(mdp, s);

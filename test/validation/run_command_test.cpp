@@ -75,10 +75,30 @@ class RunCommand : public ::testing::Test {
   static inline int status_ = -1;
 };
 
+// model-sched.prism selects the validated schedules with the numbers of model-robust.prism, then
+// every Pareto vertex of pareto.json in its order.
+TEST_F(RunCommand, ScheduleFixedModelListsTheValidatedSchedulesThenTheVertices) {
+  const std::string text = slurp(fs::path(dir_) / "model-sched.prism");
+  const std::string robust = slurp(fs::path(dir_) / "model-robust.prism");
+  const auto pj = nlohmann::json::parse(slurp(fs::path(dir_) / "pareto.json"));
+  const std::vector<std::string> validated = {"sigma_on", "sigma_off", "matched", "tradeoff"};
+  for (std::size_t k = 0; k < validated.size(); ++k) {
+    EXPECT_NE(text.find("//   " + std::to_string(k + 1) + ": " + validated[k] + "\n"), std::string::npos) << validated[k];
+    EXPECT_NE(robust.find("//   " + std::to_string(k + 1) + ": the schedule " + validated[k] + " "), std::string::npos)
+        << validated[k];
+  }
+  const std::size_t vertices = pj["vertices"].size();
+  for (std::size_t v = 0; v < vertices; ++v)
+    EXPECT_NE(text.find(fmt::format("//   {}: Pareto vertex {}\n", v + 5, v + 1)), std::string::npos) << v;
+  EXPECT_NE(text.find(fmt::format("const int SCHEDULES = {};", 4 + vertices)), std::string::npos);
+  EXPECT_NE(text.find("\ndtmc\n"), std::string::npos);
+}
+
 TEST_F(RunCommand, WritesEveryDocumentedFile) {
   const std::vector<std::string> files = {
       "scenario.hash", "scenario.yaml", "mdp.json", "model.prism", "model.props", "model-games.prism",
-      "model-games.props", "model.tra", "model.sta", "model.lab", "pareto.csv", "pareto.json",
+      "model-games.props", "model.tra", "model.sta", "model.lab", "model-sched.prism", "model-sched.props",
+      "pareto.csv", "pareto.json",
       "design_points.csv", "schedules/sigma_on.csv", "schedules/sigma_off.csv", "schedules/matched.csv",
       "schedules/tradeoff.csv", "validation.json", "validation.csv", "trajectories/sigma_on.dat",
       "trajectories/sigma_off.dat", "trajectories/matched.dat", "trajectories/tradeoff.dat", "report.md",
