@@ -48,9 +48,9 @@ $(OUT)/%/schedule.csv: $(OUT)/%/pareto.csv
 $(OUT)/%/validation.json: $(OUT)/%/schedule.csv $(OUT)/%/sigma_off.csv
 	$(TRADEOFF) simulate $(@D) --schedule $(@D)/schedule.csv --schedule $(@D)/sigma_off.csv -R $(RUNS) -q
 
-# 5. PRISM's P_targ of the chosen schedule on the model that fixes it.
+# 5. PRISM's P_targ of the chosen schedule, on the DTMC that `schedule` wrote beside it.
 $(OUT)/%/prism-check.txt: $(OUT)/%/schedule.csv
-	$(PRISM) $(@D)/model-schedule.prism -pf 'P=? [ F "targ" ]' > $@.log 2>&1 || { cat $@.log; exit 1; }
+	$(PRISM) $(@D)/schedule.prism -pf 'P=? [ F "targ" ]' > $@.log 2>&1 || { cat $@.log; exit 1; }
 	grep '^Result:' $@.log > $@
 
 clean:
