@@ -280,6 +280,7 @@ int run_sweep(const std::vector<std::string>& args) {
     if (force || !design_finished(out_dir, d)) to_run.push_back(&d);
   const std::size_t already = plan.designs.size() - to_run.size();
   const unsigned total_cores = resolve_threads(cores);
+  // What the sweep will do (and what it resumes), a result also under --quiet.
   std::cout << fmt::format("sweep {}: {} designs planned and checked in {:.2f} s; {} to run, {} already finished\n",
                            one_line_text(plan.name), plan.designs.size(), t_plan, to_run.size(), already);
   std::map<std::string, TaskOutcome> outcomes;
@@ -297,8 +298,9 @@ int run_sweep(const std::vector<std::string>& args) {
     lo.designs_done = already;
     const unsigned at_once = std::max(
         1u, std::min<unsigned>(static_cast<unsigned>(to_run.size()), total_cores / std::max(1u, plan.threads_per_design)));
-    std::cout << fmt::format("local: {} design{} at a time, {} thread{} each\n", at_once, at_once == 1 ? "" : "s",
-                             plan.threads_per_design, plan.threads_per_design == 1 ? "" : "s");
+    if (!quiet)
+      std::cout << fmt::format("local: {} design{} at a time, {} thread{} each\n", at_once, at_once == 1 ? "" : "s",
+                               plan.threads_per_design, plan.threads_per_design == 1 ? "" : "s");
     std::cout.flush();
     for (TaskOutcome& o : run_designs_locally(tasks, lo)) outcomes[o.id] = std::move(o);
   } else if (!to_run.empty()) {

@@ -44,7 +44,7 @@ std::vector<std::string> lines_of(const std::string& text) {
 TEST(SweepCli, DesignsAreOrdinaryRunsAndTheSummaryListsThemAll) {
   ScratchDir dir;
   write(dir / "s.yaml", tiny_sweep());
-  const CliResult r = run_cli({"sweep", dir / "s.yaml", "-o", dir / "out", "-j", "2", "-q"}, dir.path());
+  const CliResult r = run_cli({"sweep", dir / "s.yaml", "-o", dir / "out", "-j", "2"}, dir.path());
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("4 designs planned and checked"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("4 of 4 designs done, 0 failed"), std::string::npos) << r.out;
