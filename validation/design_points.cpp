@@ -8,6 +8,7 @@
 #include "solver/pareto_front.h"
 #include "solver/policy.h"
 #include "solver/prediction_error.h"
+#include "solver/off_path.h"
 #include "solver/query.h"
 #include "solver/reference_schedules.h"
 
@@ -32,13 +33,16 @@ DesignPoint from_policy(const TriangularMdp& mdp, const IntervalMdp* imdp, std::
 
 DesignPoint from_query(const TriangularMdp& mdp, const IntervalMdp* imdp, std::string name, const Query& q,
                        const std::string& what) {
+  // The LP's rows where nothing flows follow the off-path rule (solver/off_path.h); sigma_on and
+  // sigma_off are written as defined, at every state.
   const QueryResult r = solve_query(mdp, q);
-  if (r.status == QueryStatus::optimal) return from_policy(mdp, imdp, std::move(name), what, r.policy);
+  if (r.status == QueryStatus::optimal)
+    return from_policy(mdp, imdp, std::move(name), what, with_canonical_off_path(mdp, r.policy));
   DesignPoint p = from_policy(mdp, imdp, std::move(name),
                               what + fmt::format(" — infeasible; the closest achievable point (every "
                                                  "constraint relaxed by {:.4g} of its range)",
                                                  r.relaxation),
-                              r.closest_policy);
+                              with_canonical_off_path(mdp, r.closest_policy));
   p.feasible = false;
   return p;
 }
