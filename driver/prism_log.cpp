@@ -35,9 +35,27 @@ PrismLog parse_prism_log(const std::string& text) {
   std::istringstream in(text);
   std::string raw;
   int number = 0;
+  PrismLogLine previous;        // the last non-empty line before this one
+  bool reason_follows = false;  // HotSpot prints its reason on the line after the failure
   while (std::getline(in, raw)) {
     ++number;
     std::string line = trim(raw);
+    if (!line.empty()) {
+      if (reason_follows) {
+        log.jvm_failure = {number, line};
+        reason_follows = false;
+      }
+      if (!log.jvm_failed && line == "Error occurred during initialization of VM") {
+        log.jvm_failed = true;
+        log.jvm_failure = {number, line};
+        reason_follows = true;
+      } else if (!log.jvm_failed && starts_with(line, "Error: Could not create the Java Virtual Machine")) {
+        // The launcher's reason comes before (e.g. "Invalid maximum heap size: -Xmx99999g").
+        log.jvm_failed = true;
+        log.jvm_failure = previous.text.empty() ? PrismLogLine{number, line} : previous;
+      }
+      previous = {number, line};
+    }
     // The banner's first line names the program (a wrapper may print a line or two before it).
     if (number <= 3 && log.program.empty() && (line == "PRISM" || line == "PRISM-games")) {
       log.program = line;

@@ -25,6 +25,12 @@ struct PrismLog {
   bool out_of_memory = false;
   // An uncaught Java exception ("Exception in thread ..."): the program crashed.
   std::vector<PrismLogLine> exceptions;
+  // The Java virtual machine did not start ("Error occurred during initialization of VM",
+  // "Error: Could not create the Java Virtual Machine."): PRISM never ran. `jvm_failure` is the
+  // line giving the JVM's reason ("Too small maximum heap", "Invalid maximum heap size: -Xmx..."),
+  // or the failure line itself when the JVM gave none.
+  bool jvm_failed = false;
+  PrismLogLine jvm_failure;
 
   // "PRISM-games 3.2.5-dev (based on PRISM 4.10.2-dev)": how outputs record the solver.
   std::string program_and_version() const;

@@ -1,6 +1,7 @@
 // One checked PRISM run. The order of the checks matters for the message a user sees: a start
-// failure or timeout first, then out-of-memory (Java may exit 1 or 0 after it), then `Error:`
-// lines (PRISM exits 0 after most of them), then a crash or exit code.
+// failure or timeout first, then a Java virtual machine that did not start, then out-of-memory
+// (Java may exit 1 or 0 after it), then `Error:` lines (PRISM exits 0 after most of them), then a
+// crash or exit code.
 #include "driver/prism_run.h"
 
 #include <cstdlib>
@@ -101,6 +102,12 @@ PrismRun run_prism(const PrismInstallation& installation, const std::string& run
                         run.log_path);
   }
   run.log = read_prism_log(run.log_path);
+  if (run.log.jvm_failed) {
+    throw ExternalError(fmt::format("{}'s Java virtual machine did not start: {} (line {} of its log; {}); check "
+                                    "--prism-javamaxmem and the Java installation (PRISM_JAVA)",
+                                    who, run.log.jvm_failure.text, run.log.jvm_failure.line, process),
+                        run.log_path);
+  }
   if (run.log.out_of_memory) {
     throw ExternalError(fmt::format("{} ran out of memory ({}); give Java more with "
                                     "--prism-javamaxmem (e.g. 8g)",

@@ -256,6 +256,23 @@ TEST_F(PrismIntegration, OutOfMemoryIsReported) {
   }
 }
 
+// The real launcher with a heap too small for the JVM to start: the JVM's reason, not "exit code 1".
+TEST_F(PrismIntegration, JvmThatCannotStartIsReportedWithItsReason) {
+  REQUIRE_PROGRAM(PrismProgram::prism);
+  options_.java_max_mem = "1m";
+  Query q;
+  q.optimize = Objective::p_targ;
+  q.maximize = true;
+  try {
+    prism_lp_schedule(tiny_mdp(), q, options_, out_.string());
+    FAIL();
+  } catch (const ExternalError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("Java virtual machine did not start: Too small maximum heap"));
+    EXPECT_THAT(e.what(), HasSubstr("--prism-javamaxmem"));
+    EXPECT_TRUE(fs::exists(e.log_path())) << e.log_path();
+  }
+}
+
 TEST_F(PrismIntegration, OutputDirectoryWithSpacesQuotesAndSemicolons) {
   REQUIRE_PROGRAM(PrismProgram::prism);
   fs::path odd = out_ / "my out 'dir'; \"x\" $(y)";

@@ -158,6 +158,23 @@ TEST(PrismLog, RealErrorsOnTheExportedModel) {
   EXPECT_TRUE(timeout.errors.empty());
 }
 
+// The Java virtual machine refusing to start (the real launcher with -javamaxmem 1m and with a
+// heap no machine has): HotSpot's reason follows its failure line, the java launcher's precedes it.
+TEST(PrismLog, JvmThatDidNotStartGivesItsReason) {
+  PrismLog small = read_prism_log(prism_fixture("tiny-scenario/jvm_javamaxmem_1m.log"));
+  EXPECT_TRUE(small.jvm_failed);
+  EXPECT_EQ(small.jvm_failure.line, 2);
+  EXPECT_EQ(small.jvm_failure.text, "Too small maximum heap");
+  EXPECT_FALSE(small.out_of_memory);
+  PrismLog invalid = read_prism_log(prism_fixture("tiny-scenario/jvm_javamaxmem_invalid.log"));
+  EXPECT_TRUE(invalid.jvm_failed);
+  EXPECT_EQ(invalid.jvm_failure.line, 1);
+  EXPECT_EQ(invalid.jvm_failure.text, "Invalid maximum heap size: -Xmx99999999999g");
+  // A run that started has no such failure, out of memory included.
+  EXPECT_FALSE(read_prism_log(prism_fixture("tiny-scenario/oom_javamaxmem_3m.log")).jvm_failed);
+  EXPECT_FALSE(read_prism_log(prism_fixture("out_p1.log")).jvm_failed);
+}
+
 TEST(PrismLog, VersionOutputsOfTheRealPrograms) {
   EXPECT_EQ(test::slurp(prism_fixture("tiny-scenario/version.log")), "PRISM version 4.10.2-dev\n");
   EXPECT_EQ(test::slurp(games_fixture("tiny-scenario/version.log")),

@@ -153,6 +153,19 @@ TEST_F(PrismRunTest, RealOutOfMemoryLog) {
   }
 }
 
+TEST_F(PrismRunTest, RealJvmStartFailureLogGivesTheReasonAndTheLog) {
+  auto inst = replaying(test::prism_fixture("tiny-scenario/jvm_javamaxmem_1m.log"), "exit 1");
+  try {
+    run_prism(inst, run_dir(), {}, options_);
+    FAIL();
+  } catch (const ExternalError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("Java virtual machine did not start: Too small maximum heap (line 2 of its log; "
+                                    "exit code 1)"));
+    EXPECT_THAT(e.what(), HasSubstr("--prism-javamaxmem"));
+    EXPECT_THAT(e.log_path(), HasSubstr("prism.log"));
+  }
+}
+
 TEST_F(PrismRunTest, JavaExceptionIsACrash) {
   auto inst = stand_in(
       "echo PRISM; echo =====; echo; echo 'Version: 4.10.2-dev'; "
