@@ -2,7 +2,8 @@
 // same MDP (OUT/mdp.json) and prints them side by side — every embedded Pareto vertex with its
 // nearest PRISM-games vertex, and constrained queries by our LP against PRISM's LP and value
 // iteration (with PRISM's LP adversary evaluated on our MDP). Exit 1 when anything differs
-// beyond the stated tolerances. The report is also written to OUT/prism/crosscheck.txt.
+// beyond the stated tolerances. The report is also written to OUT/prism/crosscheck.txt
+// (crosscheck-prism.txt / crosscheck-prism-games.txt with --only).
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -192,7 +193,8 @@ int run_crosscheck(const std::vector<std::string>& args) {
       ("maximize", po::value(&maximize), "... or to maximize")
       ("subject-to", po::value(&subject_to), "constraints of the extra query, e.g. "
        "\"P_targ>=0.99,P_coll<=0.01\"")
-      ("only", po::value(&only), "run only 'prism' or only 'prism-games'")
+      ("only", po::value(&only), "run only 'prism' or only 'prism-games' (report in OUT/prism/crosscheck-prism.txt or "
+                                 "crosscheck-prism-games.txt; crosscheck.txt is the whole run's)")
       ("vertex-strategies", po::value(&vertex_strategies)->default_value(0),
        "also reproduce the first N embedded vertices with PRISM's LP (one run each) and check "
        "that PRISM's strategies achieve them on our MDP")
@@ -299,8 +301,11 @@ int run_crosscheck(const std::vector<std::string>& args) {
   report << fmt::format("\nresult: {}\n", agree ? "the solvers agree within the stated tolerances"
                                                 : "the solvers DIFFER beyond the stated tolerances");
   std::cout << report.str();
+  // A partial run has its own file, so that it never replaces the report of a whole one.
+  const std::string report_name = only.empty() ? "crosscheck.txt" : "crosscheck-" + only + ".txt";
   fs::create_directories(fs::path(out_dir) / "prism", ec);
-  write_file_atomically((fs::path(out_dir) / "prism" / "crosscheck.txt").string(), report.str());
+  write_file_atomically((fs::path(out_dir) / "prism" / report_name).string(), report.str());
+  std::cout << "wrote " << (fs::path(out_dir) / "prism" / report_name).string() << "\n";
   return agree ? kOk : kCheckFailed;
 }
 

@@ -3,6 +3,7 @@
 // through TRADEOFF_PRISM / TRADEOFF_PRISM_GAMES — agreement on the exported tiny scenario.
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <regex>
 
 #include <unistd.h>
@@ -103,7 +104,13 @@ TEST_F(CrosscheckCommand, RealPrismImdpEngineAgreesOnTheRobustValuesOfAFreshRun)
   spec.log_path = (out_ / "run.log").string();
   spec.timeout_s = 600;
   ASSERT_EQ(run_process(spec).exit_code, 0) << test::slurp(spec.log_path);
+  // A partial run writes its own report and leaves the whole run's crosscheck.txt alone.
+  fs::create_directories(fresh / "prism");
+  std::ofstream(fresh / "prism" / "crosscheck.txt") << "the report of an earlier whole run\n";
   EXPECT_EQ(run({fresh.string(), "--only", "prism"}), 0) << output_;
+  EXPECT_EQ(test::slurp((fresh / "prism" / "crosscheck.txt").string()), "the report of an earlier whole run\n");
+  EXPECT_THAT(test::slurp((fresh / "prism" / "crosscheck-prism.txt").string()), HasSubstr("interval MDP: agrees"));
+  EXPECT_THAT(output_, HasSubstr("wrote " + (fresh / "prism" / "crosscheck-prism.txt").string()));
   EXPECT_THAT(output_, HasSubstr("interval MDP: agrees"));
   EXPECT_THAT(output_, HasSubstr("guarantee of tradeoff"));
   for (int k = 0; k <= 4; ++k)
