@@ -1,8 +1,9 @@
 // `tradeoff schedule OUT --vertex K | --minimize X [--subject-to C] | --maximize X ... |
-// --subject-to C | --mix K:w,... | --sigma on|off`: turns a point of the front (a vertex, a
-// convex combination of vertices, the answer of a constrained query, a reference schedule)
-// into a randomized memoryless schedule, writes OUT/schedule.csv and prints it along the
-// trajectory. An infeasible query prints the closest achievable values and exits with 1.
+// --subject-to C | --mix K:w,... | --sigma on|off | --from-adversary FILE`: turns a point of the
+// front (a vertex, a convex combination of vertices, the answer of a constrained query, a reference
+// schedule) or an adversary exported by PRISM into a randomized memoryless schedule, writes
+// OUT/schedule.csv and prints it along the trajectory. An infeasible query prints the closest
+// achievable values and exits with 1.
 #include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
@@ -18,6 +19,7 @@
 #include "cli/command.h"
 #include "cli/options.h"
 #include "cli/pipeline.h"
+#include "cli/schedule_prism.h"
 #include "common/atomic_file.h"
 #include "common/bounded_json.h"
 #include "common/input_error.h"
@@ -26,6 +28,7 @@
 #include "driver/prism_solver.h"
 #include "solver/mixture.h"
 #include "solver/objective.h"
+#include "solver/off_path.h"
 #include "solver/pareto_front.h"
 #include "solver/pareto_report.h"
 #include "solver/prediction_error.h"
@@ -124,6 +127,8 @@ std::vector<std::pair<int, double>> parse_mix(const std::string& text) {
 int run_schedule(const std::vector<std::string>& args) {
   po::options_description opts("options");
   std::string out_dir, output, minimize, maximize, subject_to, objectives_text, scenario_path, mix, sigma;
+  std::string adversary_path, adversary_states;
+  bool repair = false;
   int vertex = 0;
   unsigned threads = 0;
   std::string solver = "embedded";
@@ -142,6 +147,14 @@ int run_schedule(const std::vector<std::string>& args) {
       ("subject-to", po::value(&subject_to), "constraints, e.g. \"P_targ>=0.99,P_coll<=0.01\"; alone: "
                                              "is this achievable?")
       ("sigma", po::value(&sigma), "a reference schedule: on (sigma_on) or off (sigma_off)")
+      ("from-adversary", po::value(&adversary_path),
+       "a strategy PRISM exported with -lp -exportadv FILE (e.g. model.props property 5), checked against mdp.json")
+      ("adversary-states", po::value(&adversary_states),
+       "with --from-adversary: PRISM's -exportstates file of the same run, which maps its state indices to s "
+       "(needed when PRISM did not reach every state of model.prism)")
+      ("repair", po::bool_switch(&repair),
+       "with --solver prism: if PRISM's strategy misses a constraint on our MDP (its file has 6 digits), "
+       "write the embedded exact LP's schedule instead (default: keep PRISM's and warn)")
       ("objectives", po::value(&objectives_text), "objectives of the front (default: those of OUT/pareto.json)")
       ("scenario", po::value(&scenario_path), "scenario YAML whose `objectives` set the front's")
       ("output,o", po::value(&output), "schedule file (default OUT/schedule.csv)")
@@ -157,23 +170,27 @@ int run_schedule(const std::vector<std::string>& args) {
   pos.add("out", 1);
   po::variables_map vm;
   if (!parse_options("schedule", "OUT (--vertex K | --mix K:w,... | --minimize X | --maximize X | "
-                                 "--subject-to C | --sigma on|off) [options]",
+                                 "--subject-to C | --sigma on|off | --from-adversary FILE) [options]",
                      opts, pos, args, vm))
     return kOk;
   const int modes = (vm.count("vertex") > 0) + (vm.count("mix") > 0) + (vm.count("minimize") > 0) +
-                    (vm.count("maximize") > 0) + (vm.count("sigma") > 0) +
+                    (vm.count("maximize") > 0) + (vm.count("sigma") > 0) + (vm.count("from-adversary") > 0) +
                     (vm.count("subject-to") > 0 && !vm.count("minimize") && !vm.count("maximize"));
   if (modes != 1)
     throw InputError("command line", 0, "schedule",
-                     "give exactly one of --vertex, --mix, --minimize, --maximize, --subject-to, --sigma");
+                     "give exactly one of --vertex, --mix, --minimize, --maximize, --subject-to, --sigma, "
+                     "--from-adversary");
   if (output.empty()) output = (fs::path(out_dir) / "schedule.csv").string();
   if (solver != "embedded" && solver != "prism")
     throw InputError("command line", 0, "--solver", "expected embedded or prism, got \"" + solver + "\"");
-  if (solver == "prism" && (vm.count("vertex") || vm.count("mix") || vm.count("sigma")))
+  if (solver == "prism" && (vm.count("vertex") || vm.count("mix") || vm.count("sigma") || vm.count("from-adversary")))
     throw InputError("command line", 0, "--solver",
                      "--solver prism answers --minimize, --maximize or --subject-to queries only");
   check_prism_options(prism);
-  if (robust && (vm.count("vertex") || vm.count("mix") || vm.count("sigma")))
+  if (repair && solver != "prism") throw InputError("command line", 0, "--repair", "goes with --solver prism");
+  if (vm.count("adversary-states") && !vm.count("from-adversary"))
+    throw InputError("command line", 0, "--adversary-states", "goes with --from-adversary");
+  if (robust && (vm.count("vertex") || vm.count("mix") || vm.count("sigma") || vm.count("from-adversary")))
     throw InputError("command line", 0, "--robust", "goes with --minimize, --maximize or --subject-to");
   if (robust && solver != "embedded") throw InputError("command line", 0, "--robust", "needs the embedded solver");
   if (!(beta > 0.0 && beta < 1.0)) throw InputError("command line", 0, "--beta", "expected 0 < beta < 1");
@@ -198,6 +215,7 @@ int run_schedule(const std::vector<std::string>& args) {
   Policy policy;
   std::string what;
   if (vm.count("vertex") || vm.count("mix")) {
+    require_front_with_schedules(out_dir, vm.count("vertex") ? "--vertex" : "--mix");
     ParetoOptions options;
     const auto objectives = front_objectives(out_dir, objectives_text, scenario_path, &options.tolerance);
     options.threads = resolve_threads(threads);
@@ -228,6 +246,11 @@ int run_schedule(const std::vector<std::string>& args) {
       policy = mixture_policy(mdp, choices, weights);
       what = "convex combination " + mix;
     }
+  } else if (vm.count("from-adversary")) {
+    ScheduleFromPrism from = schedule_from_adversary(mdp, adversary_path, adversary_states);
+    policy = std::move(from.policy);
+    what = std::move(from.what);
+    solver_comment = std::move(from.comment);
   } else if (vm.count("sigma")) {
     if (sigma != "on" && sigma != "off") throw InputError("command line", 0, "--sigma", "expected on or off");
     policy = Policy::deterministic(mdp, sigma == "on" ? sigma_on_choices(mdp) : sigma_off_choices(mdp));
@@ -275,19 +298,11 @@ int run_schedule(const std::vector<std::string>& args) {
       policy = rc.policy;
       what = "robust " + asked + ": " + rc.description;
     } else if (solver == "prism") {
-      const PrismQueryResult pr = prism_lp_schedule(mdp, q, prism, out_dir);
-      std::cout << fmt::format("{} (-lp): {}\n", pr.solver, pr.property);
-      if (pr.status == QueryStatus::infeasible) {
-        std::cout << "PRISM: the constraints cannot be met; no schedule written (log: " << pr.log_path << ")\n";
-        return kCheckFailed;
-      }
-      if (q.optimize)
-        std::cout << fmt::format("PRISM's value {}, its strategy evaluates on our MDP to {}\n",
-                                 plain_decimal(pr.prism_value), plain_decimal(pr.evaluated.get(*q.optimize)));
-      policy = pr.policy;
-      what = "PRISM's LP strategy for " + pr.property;
-      solver_comment = fmt::format("# solver: {}, -lp; property: {}; PRISM's value: {}\n", pr.solver,
-                                   pr.property, plain_decimal(pr.prism_value));
+      ScheduleFromPrism from = schedule_by_prism_lp(mdp, q, prism, out_dir, repair);
+      if (!from.written) return kCheckFailed;
+      policy = std::move(from.policy);
+      what = std::move(from.what);
+      solver_comment = std::move(from.comment);
     } else {
     const QueryResult r = solve_query(mdp, q);
     what = q.optimize ? fmt::format("{} {}", q.maximize ? "maximum" : "minimum", objective_name(*q.optimize))
@@ -310,6 +325,9 @@ int run_schedule(const std::vector<std::string>& args) {
     }  // embedded solver
   }
 
+  // One rule for the rows the schedule never reaches (docs/solver.md); sigma_on and sigma_off are
+  // written as defined at every state.
+  if (!vm.count("sigma")) policy = with_canonical_off_path(mdp, policy);
   const Schedule schedule = schedule_from_policy(mdp, policy);
   std::cout << "schedule: " << what << "\n" << prediction_text(predict(mdp, schedule)) << "\n";
   if (held)

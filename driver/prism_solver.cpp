@@ -10,11 +10,13 @@
 #include <fmt/format.h>
 
 #include "common/input_error.h"
+#include "driver/adversary_import.h"
 #include "driver/prism_explicit_files.h"
 #include "driver/prism_properties.h"
 #include "driver/prism_results.h"
 #include "driver/prism_strategy.h"
 #include "exporters/prism_model_writer.h"
+#include "solver/off_path.h"
 
 namespace tradeoff {
 namespace fs = std::filesystem;
@@ -60,10 +62,11 @@ PrismQueryResult run_query(const TriangularMdp& mdp, const Query& query,
   if (lp && feasible) {
     AdversaryFile adversary = read_adversary(result.adversary_path);
     StatesFile states = read_states(result.states_path);
+    check_adversary_against_mdp(mdp, adversary, result.adversary_path, states, result.states_path);
     PrismStrategy strategy =
         policy_from_adversary(mdp, adversary, result.adversary_path, states, result.states_path);
     result.has_strategy = true;
-    result.policy = std::move(strategy.policy);
+    result.policy = with_canonical_off_path(mdp, strategy.policy);
     result.states_filled = strategy.states_filled;
     result.evaluated = evaluate_policy(mdp, result.policy);
     if (mdp.is_triangular()) result.schedule = schedule_from_policy(mdp, result.policy);

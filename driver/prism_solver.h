@@ -48,8 +48,9 @@ struct PrismQueryResult {
   std::string method;    // "lp" or "value iteration"
   QueryStatus status = QueryStatus::infeasible;  // infeasible: PRISM printed NaN (or false)
   double prism_value = 0.0;  // PRISM's Result (NaN if infeasible; 1/0 for feasibility queries)
-  // prism_lp_schedule only, status optimal: the adversary as a Policy, its (i, j) view for a
-  // triangular MDP, and its objective values evaluated on our MDP by a forward pass.
+  // prism_lp_schedule only, status optimal: the adversary as a Policy (checked line by line
+  // against the MDP, driver/adversary_import.h; off-path states by solver/off_path.h), its (i, j)
+  // view for a triangular MDP, and its objective values evaluated on our MDP by a forward pass.
   bool has_strategy = false;
   Policy policy;
   std::optional<Schedule> schedule;

@@ -1,3 +1,4 @@
 tradeoff_test(cli_abstract_test cli_abstract_test.cpp tradeoff_abstraction)
 tradeoff_test(cli_held_out_test held_out_test.cpp tradeoff_solver tradeoff_abstraction nlohmann_json::nlohmann_json)
 tradeoff_test(cli_terminal_output_test terminal_output_test.cpp)
+tradeoff_test(cli_schedule_prism_test schedule_prism_test.cpp tradeoff_driver tradeoff_solver tradeoff_abstraction)
