@@ -48,7 +48,9 @@ void write_prism_props(const TriangularMdp& mdp, std::ostream& out, const Proper
             " (NaN: no schedule achieves both)",
         "multi(R{\"energy\"}min=? [ C ], P>=" + pt + " [ F \"targ\" ], P<=" + pc + " [ F \"coll\" ])");
   p.add("the same with the one-shot rewards; with -lp -exportadv its strategy uses the model's\n"
-        "// state indices (P objectives give indices of a product model instead)",
+        "// state indices (P objectives give indices of a product model instead). model.prism only:\n"
+        "// the explicit files have no SINK and no targ_r/coll_r, so -importmodel stops here with\n"
+        "// \"Invalid reward structure index\"; use property 4 there",
         "multi(R{\"energy\"}min=? [ C ], R{\"targ_r\"}>=" + pt + " [ C ], R{\"coll_r\"}<=" + pc + " [ C ])");
   p.add("maximum P_targ", "Pmax=? [ F \"targ\" ]");
   p.add("minimum P_coll", "Pmin=? [ F \"coll\" ]");

@@ -163,6 +163,37 @@ TEST_P(RealPrism, ImportsTheExplicitFiles) {
   EXPECT_NEAR(number(r[2]), test::optimal_value(mdp, none, test::Optimum::min, test::duration_of), 1e-9);
 }
 
+// model.props on the imported explicit files: every property but 5 runs, and 5 stops with the
+// error its comment in model.props announces (the one-shot rewards need model.prism's SINK; a
+// .trew cannot carry them, PRISM's import keeps one reward per choice); property 4 gives there
+// what property 5 gives on model.prism.
+TEST_P(RealPrism, ModelPropsOnTheExplicitImportFailOnlyAtPropertyFiveAsAnnounced) {
+  const std::string prism = find_prism(false);
+  if (prism.empty()) TRADEOFF_SKIP_WITHOUT_PRISM("PRISM not found: set TRADEOFF_PRISM to its bin/prism (or put it in PATH)");
+  const std::string dir = export_to("props-import");
+  EXPECT_THAT(test::read_file(dir + "/model.props"), ::testing::HasSubstr("-importmodel stops here with\n"
+                                                                          "// \"Invalid reward structure index\""));
+  const std::vector<std::string> import = {"-importmodel", "model.tra,sta,lab", "-importtransrewards",
+                                           "model-energy.trew", "-importtransrewards", "model-energy_loc.trew",
+                                           "-importtransrewards", "model-duration.trew", "model.props"};
+  const std::string log = run_prism(prism, dir, import);
+  const auto errors = error_lines(log);
+  ASSERT_EQ(errors.size(), 1u) << log;
+  EXPECT_THAT(errors[0], ::testing::HasSubstr("Invalid reward structure index \"targ_r\""));
+  // The error comes right after property 5 is announced, and every other property has a result.
+  const auto checked = log.find("Model checking: multi(R{\"energy\"}min=? [ C ], R{\"targ_r\"}");
+  ASSERT_NE(checked, std::string::npos) << log;
+  EXPECT_LT(checked, log.find("Invalid reward structure index"));
+  const auto r = results(log);
+  ASSERT_EQ(r.size(), GetParam().duration ? 10u : 8u) << log;
+  const auto on_model = results(run_prism(prism, dir, {"model.prism", "model.props", "-prop", "5"}));
+  ASSERT_EQ(on_model.size(), 1u);
+  if (r[3] == "NaN" || on_model[0] == "NaN")
+    EXPECT_EQ(r[3], on_model[0]);
+  else
+    EXPECT_NEAR(number(r[3]), number(on_model[0]), 1e-9 * std::max(1.0, std::fabs(number(on_model[0]))));
+}
+
 TEST_P(RealPrism, OurReaderReadsPrismsExportOfOurModel) {
   const std::string prism = find_prism(false);
   if (prism.empty()) TRADEOFF_SKIP_WITHOUT_PRISM("PRISM not found: set TRADEOFF_PRISM to its bin/prism (or put it in PATH)");
