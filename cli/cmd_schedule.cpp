@@ -140,7 +140,8 @@ int run_schedule(const std::vector<std::string>& args) {
       ("solver", po::value(&solver)->default_value("embedded"),
        "for --minimize/--maximize/--subject-to: embedded (default) or prism (PRISM's LP and its "
        "exported strategy; docs/prism-driver.md)")
-      ("vertex", po::value(&vertex), "Pareto vertex K (numbered as in `tradeoff pareto`'s table)")
+      ("vertex", po::value(&vertex), "Pareto vertex K (numbered as in `tradeoff pareto`'s table; refused when "
+                                     "OUT/pareto.json is PRISM-games', whose vertices have no schedules)")
       ("mix", po::value(&mix), "convex combination of vertices, e.g. 1:0.25,3:0.75")
       ("minimize", po::value(&minimize), "objective to minimize (e.g. E_energy)")
       ("maximize", po::value(&maximize), "objective to maximize (e.g. P_targ)")
