@@ -2,7 +2,8 @@
 // same MDP (OUT/mdp.json) and prints them side by side — every embedded Pareto vertex with its
 // nearest PRISM-games vertex, and constrained queries by our LP against PRISM's LP and value
 // iteration (with PRISM's LP adversary evaluated on our MDP). Exit 1 when anything differs
-// beyond the stated tolerances. The report is also written to OUT/prism/crosscheck.txt.
+// beyond the stated tolerances. The report is also written to OUT/prism/crosscheck.txt
+// (crosscheck-prism.txt / crosscheck-prism-games.txt with --only).
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -14,6 +15,7 @@
 #include "abstraction/interval_mdp.h"
 #include "abstraction/mdp_json.h"
 #include "cli/command.h"
+#include "cli/console.h"
 #include "cli/options.h"
 #include "cli/pipeline.h"
 #include "common/atomic_file.h"
@@ -181,7 +183,7 @@ int run_crosscheck(const std::vector<std::string>& args) {
   std::string out_dir, objectives_text = "P_targ,P_coll,E_energy", minimize, maximize, subject_to;
   std::string only;
   int vertex_strategies = 0;
-  bool no_robust = false;
+  bool no_robust = false, quiet = false;
   PrismOptions prism;
   opts.add_options()
       ("out", po::value(&out_dir)->required(), "output directory holding mdp.json")
@@ -192,12 +194,14 @@ int run_crosscheck(const std::vector<std::string>& args) {
       ("maximize", po::value(&maximize), "... or to maximize")
       ("subject-to", po::value(&subject_to), "constraints of the extra query, e.g. "
        "\"P_targ>=0.99,P_coll<=0.01\"")
-      ("only", po::value(&only), "run only 'prism' or only 'prism-games'")
+      ("only", po::value(&only), "run only 'prism' or only 'prism-games' (report in OUT/prism/crosscheck-prism.txt or "
+                                 "crosscheck-prism-games.txt; crosscheck.txt is the whole run's)")
       ("vertex-strategies", po::value(&vertex_strategies)->default_value(0),
        "also reproduce the first N embedded vertices with PRISM's LP (one run each) and check "
        "that PRISM's strategies achieve them on our MDP")
       ("no-robust", po::bool_switch(&no_robust),
-       "skip the interval-MDP check (robust optima and the schedules' guarantees against PRISM's IMDP engine)");
+       "skip the interval-MDP check (robust optima and the schedules' guarantees against PRISM's IMDP engine)")
+      ("quiet,q", po::bool_switch(&quiet), "only warnings, errors, the result line and what was written (docs/outputs.md)");
   add_prism_options(opts, prism);
   po::positional_options_description pos;
   pos.add("out", 1);
@@ -296,11 +300,17 @@ int run_crosscheck(const std::vector<std::string>& args) {
     }
   }
   if (only != "prism-games" && !no_robust) agree = robust_crosscheck(report, mdp, out_dir, prism) && agree;
-  report << fmt::format("\nresult: {}\n", agree ? "the solvers agree within the stated tolerances"
-                                                : "the solvers DIFFER beyond the stated tolerances");
-  std::cout << report.str();
+  const std::string result = fmt::format("result: {}\n", agree ? "the solvers agree within the stated tolerances"
+                                                               : "the solvers DIFFER beyond the stated tolerances");
+  const Console console(quiet);
+  console.out() << report.str() << "\n";
+  console.result() << result;
+  report << "\n" << result;
+  // A partial run has its own file, so that it never replaces the report of a whole one.
+  const std::string report_name = only.empty() ? "crosscheck.txt" : "crosscheck-" + only + ".txt";
   fs::create_directories(fs::path(out_dir) / "prism", ec);
-  write_file_atomically((fs::path(out_dir) / "prism" / "crosscheck.txt").string(), report.str());
+  write_file_atomically((fs::path(out_dir) / "prism" / report_name).string(), report.str());
+  console.result() << "wrote " << (fs::path(out_dir) / "prism" / report_name).string() << "\n";
   return agree ? kOk : kCheckFailed;
 }
 

@@ -1,9 +1,9 @@
 // `tradeoff schedule OUT --vertex K | --minimize X [--subject-to C] | --maximize X ... |
-// --subject-to C | --mix K:w,... | --sigma on|off`: turns a point of the front (a vertex, a
-// convex combination of vertices, the answer of a constrained query, a reference schedule)
-// into a randomized memoryless schedule, writes OUT/schedule.csv and prints it along the
-// trajectory, with the nearest deterministic vertex beside a randomized one. An infeasible query
-// prints the closest achievable values and exits with 1.
+// --subject-to C | --mix K:w,... | --sigma on|off | --from-adversary FILE`: turns a point of the
+// front (a vertex, a convex combination of vertices, the answer of a constrained query, a reference
+// schedule) or an adversary exported by PRISM into a randomized memoryless schedule, writes
+// OUT/schedule.csv and prints it along the trajectory, with the nearest deterministic vertex beside
+// a randomized one. An infeasible query prints the closest achievable values and exits with 1.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -22,6 +22,7 @@
 #include "cli/options.h"
 #include "cli/output_paths.h"
 #include "cli/pipeline.h"
+#include "cli/schedule_prism.h"
 #include "common/atomic_file.h"
 #include "common/bounded_json.h"
 #include "common/input_error.h"
@@ -31,6 +32,7 @@
 #include "solver/deterministic_alternative.h"
 #include "solver/mixture.h"
 #include "solver/objective.h"
+#include "solver/off_path.h"
 #include "solver/pareto_front.h"
 #include "solver/pareto_json_check.h"
 #include "solver/pareto_report.h"
@@ -208,6 +210,8 @@ std::string deterministic_alternative_text(const ParetoFront& front, const Query
 int run_schedule(const std::vector<std::string>& args) {
   po::options_description opts("options");
   std::string out_dir, output, minimize, maximize, subject_to, objectives_text, scenario_path, mix, sigma;
+  std::string adversary_path, adversary_states;
+  bool repair = false;
   int vertex = 0;
   unsigned threads = 0;
   std::string solver = "embedded";
@@ -219,13 +223,22 @@ int run_schedule(const std::vector<std::string>& args) {
       ("solver", po::value(&solver)->default_value("embedded"),
        "for --minimize/--maximize/--subject-to: embedded (default) or prism (PRISM's LP and its "
        "exported strategy; docs/prism-driver.md)")
-      ("vertex", po::value(&vertex), "Pareto vertex K (numbered as in `tradeoff pareto`'s table)")
+      ("vertex", po::value(&vertex), "Pareto vertex K (numbered as in `tradeoff pareto`'s table; refused when "
+                                     "OUT/pareto.json is PRISM-games', whose vertices have no schedules)")
       ("mix", po::value(&mix), "convex combination of vertices, e.g. 1:0.25,3:0.75")
       ("minimize", po::value(&minimize), "objective to minimize (e.g. E_energy)")
       ("maximize", po::value(&maximize), "objective to maximize (e.g. P_targ)")
       ("subject-to", po::value(&subject_to), "constraints, e.g. \"P_targ>=0.99,P_coll<=0.01\"; alone: "
                                              "is this achievable?")
       ("sigma", po::value(&sigma), "a reference schedule: on (sigma_on) or off (sigma_off)")
+      ("from-adversary", po::value(&adversary_path),
+       "a strategy PRISM exported with -lp -exportadv FILE (e.g. model.props property 5), checked against mdp.json")
+      ("adversary-states", po::value(&adversary_states),
+       "with --from-adversary: PRISM's -exportstates file of the same run, which maps its state indices to s "
+       "(needed when PRISM did not reach every state of model.prism)")
+      ("repair", po::bool_switch(&repair),
+       "with --solver prism: if PRISM's strategy misses a constraint on our MDP (its file has 6 digits), "
+       "write the embedded exact LP's schedule instead (default: keep PRISM's and warn)")
       ("objectives", po::value(&objectives_text), "objectives of the front (default: those of OUT/pareto.json)")
       ("scenario", po::value(&scenario_path), "scenario YAML whose `objectives` set the front's")
       ("output,o", po::value(&output), "schedule file (default OUT/schedule.csv)")
@@ -244,16 +257,17 @@ int run_schedule(const std::vector<std::string>& args) {
   pos.add("out", 1);
   po::variables_map vm;
   if (!parse_options("schedule", "OUT (--vertex K | --mix K:w,... | --minimize X | --maximize X | "
-                                 "--subject-to C | --sigma on|off) [options]",
+                                 "--subject-to C | --sigma on|off | --from-adversary FILE) [options]",
                      opts, pos, args, vm))
     return kOk;
   const Console console(quiet);
   const int modes = (vm.count("vertex") > 0) + (vm.count("mix") > 0) + (vm.count("minimize") > 0) +
-                    (vm.count("maximize") > 0) + (vm.count("sigma") > 0) +
+                    (vm.count("maximize") > 0) + (vm.count("sigma") > 0) + (vm.count("from-adversary") > 0) +
                     (vm.count("subject-to") > 0 && !vm.count("minimize") && !vm.count("maximize"));
   if (modes != 1)
     throw InputError("command line", 0, "schedule",
-                     "give exactly one of --vertex, --mix, --minimize, --maximize, --subject-to, --sigma");
+                     "give exactly one of --vertex, --mix, --minimize, --maximize, --subject-to, --sigma, "
+                     "--from-adversary");
   if (output.empty()) output = (fs::path(out_dir) / "schedule.csv").string();
   if (const fs::path ext = fs::path(output).extension(); ext == ".prism" || ext == ".props")
     throw InputError("command line", 0, "--output",
@@ -261,11 +275,14 @@ int run_schedule(const std::vector<std::string>& args) {
                          ": the schedule-fixed PRISM model is written beside it, as FILE.prism and FILE.props");
   if (solver != "embedded" && solver != "prism")
     throw InputError("command line", 0, "--solver", "expected embedded or prism, got \"" + solver + "\"");
-  if (solver == "prism" && (vm.count("vertex") || vm.count("mix") || vm.count("sigma")))
+  if (solver == "prism" && (vm.count("vertex") || vm.count("mix") || vm.count("sigma") || vm.count("from-adversary")))
     throw InputError("command line", 0, "--solver",
                      "--solver prism answers --minimize, --maximize or --subject-to queries only");
   check_prism_options(prism);
-  if (robust && (vm.count("vertex") || vm.count("mix") || vm.count("sigma")))
+  if (repair && solver != "prism") throw InputError("command line", 0, "--repair", "goes with --solver prism");
+  if (vm.count("adversary-states") && !vm.count("from-adversary"))
+    throw InputError("command line", 0, "--adversary-states", "goes with --from-adversary");
+  if (robust && (vm.count("vertex") || vm.count("mix") || vm.count("sigma") || vm.count("from-adversary")))
     throw InputError("command line", 0, "--robust", "goes with --minimize, --maximize or --subject-to");
   if (robust && solver != "embedded") throw InputError("command line", 0, "--robust", "needs the embedded solver");
   if (!(beta > 0.0 && beta < 1.0)) throw InputError("command line", 0, "--beta", "expected 0 < beta < 1");
@@ -302,6 +319,7 @@ int run_schedule(const std::vector<std::string>& args) {
   std::optional<Query> answered;
   std::string alternative;
   if (vm.count("vertex") || vm.count("mix")) {
+    require_front_with_schedules(out_dir, vm.count("vertex") ? "--vertex" : "--mix");
     ParetoOptions options;
     const auto objectives = front_objectives(out_dir, objectives_text, scenario_path, &options.tolerance);
     options.threads = resolve_threads(threads);
@@ -337,6 +355,11 @@ int run_schedule(const std::vector<std::string>& args) {
       alternative = "deterministic schedules it mixes: vertices " + vertices + "\n  write one with: tradeoff schedule " +
                     out_dir + " --vertex K\n";
     }
+  } else if (vm.count("from-adversary")) {
+    ScheduleFromPrism from = schedule_from_adversary(mdp, adversary_path, adversary_states, console);
+    policy = std::move(from.policy);
+    what = std::move(from.what);
+    solver_comment = std::move(from.comment);
   } else if (vm.count("sigma")) {
     if (sigma != "on" && sigma != "off") throw InputError("command line", 0, "--sigma", "expected on or off");
     policy = Policy::deterministic(mdp, sigma == "on" ? sigma_on_choices(mdp) : sigma_off_choices(mdp));
@@ -394,20 +417,12 @@ int run_schedule(const std::vector<std::string>& args) {
       policy = rc.policy;
       what = "robust " + asked + ": " + rc.description;
     } else if (solver == "prism") {
-      const PrismQueryResult pr = prism_lp_schedule(mdp, q, prism, out_dir);
-      console.out() << fmt::format("{} (-lp): {}\n", pr.solver, pr.property);
-      if (pr.status == QueryStatus::infeasible) {
-        console.result() << "PRISM: the constraints cannot be met; no schedule written (log: " << pr.log_path << ")\n";
-        return kCheckFailed;
-      }
-      if (q.optimize)
-        console.out() << fmt::format("PRISM's value {}, its strategy evaluates on our MDP to {}\n",
-                                 plain_decimal(pr.prism_value), plain_decimal(pr.evaluated.get(*q.optimize)));
-      policy = pr.policy;
+      ScheduleFromPrism from = schedule_by_prism_lp(mdp, q, prism, out_dir, repair, console);
+      if (!from.written) return kCheckFailed;
+      policy = std::move(from.policy);
       answered = q;
-      what = "PRISM's LP strategy for " + pr.property;
-      solver_comment = fmt::format("# solver: {}, -lp; property: {}; PRISM's value: {}\n", pr.solver,
-                                   pr.property, plain_decimal(pr.prism_value));
+      what = std::move(from.what);
+      solver_comment = std::move(from.comment);
     } else {
     {
       // Infeasible: the closest point is settled so that no schedule dominates it on the front's
@@ -440,6 +455,9 @@ int run_schedule(const std::vector<std::string>& args) {
     }  // embedded solver
   }
 
+  // One rule for the rows the schedule never reaches (docs/solver.md); sigma_on and sigma_off are
+  // written as defined at every state.
+  if (!vm.count("sigma")) policy = with_canonical_off_path(mdp, policy);
   const Schedule schedule = schedule_from_policy(mdp, policy);
   console.out() << "schedule: " << what << "\n" << prediction_text(predict(mdp, schedule)) << "\n";
   if (held)
