@@ -59,7 +59,7 @@ int run_abstract(const std::vector<std::string>& args) {
   staged.commit();
   print_abstraction_summary(console.out(), sc, mdp, stats);
   if (held.enabled) console.out() << fmt::format("held-out      {} (seed {})\n", kHeldOutMdpFile, held_seed);
-  for (const std::string& w : abstraction_warnings(sc, ab, mdp)) console.warning(w);
+  abstraction_findings(sc, ab, mdp).print(console);
   console.result() << "wrote " << (std::filesystem::path(out_dir) / "mdp.json").string() << "\n";
   return kOk;
 }

@@ -65,7 +65,7 @@ int run_export(const std::vector<std::string>& args) {
   bool duration = exporters::has_duration_objective(objective_names);
   std::error_code ec;
   std::optional<StagedDirectory> staged;  // OUT2, locked, written whole (docs/reliability.md)
-  std::vector<std::string> warnings;
+  Findings found;
   OutputGuard guard;
   const std::vector<std::string> writes = {"scenario.hash", "model*"};
   if (ends_with(input, ".yaml") || ends_with(input, ".yml")) {
@@ -78,7 +78,7 @@ int run_export(const std::vector<std::string>& args) {
     write_scenario_stamp(staged->path(), sc);
     BuildStats stats;
     mdp = abstract_scenario(sc, ab, &stats);
-    warnings = abstraction_warnings(sc, ab, mdp);
+    found = abstraction_findings(sc, ab, mdp);
     if (!vm.count("objectives")) duration = exporters::scenario_has_duration_objective(sc);
   } else if (ends_with(input, ".tra")) {
     const std::string prefix = input.substr(0, input.size() - 4);
@@ -110,7 +110,7 @@ int run_export(const std::vector<std::string>& args) {
   const exporters::ExportResult r = exporters::export_all(mdp, staged->path(), selected, options);
   staged->commit();
   const Console console(ab.quiet);
-  for (const std::string& w : warnings) console.warning(w);
+  found.print(console);
   for (const std::string& f : r.files) console.result() << "wrote " << staged->final_path_of(f) << "\n";
   for (const std::string& n : r.notes) console.note(n);
   return kOk;

@@ -127,7 +127,7 @@ int run_pareto(const std::vector<std::string>& args) {
     mdp = abstract_scenario(*scenario, ab, &stats);
     write_mdp_json(mdp, (fs::path(staged->path()) / "mdp.json").string());
     print_abstraction_summary(console.out(), *scenario, mdp, stats);
-    for (const std::string& w : abstraction_warnings(*scenario, ab, mdp)) console.warning(w);
+    abstraction_findings(*scenario, ab, mdp).print(console);
   } else if (has_extension(input, {".tra", ".json"})) {
     // A model file: the results go beside it unless -o says otherwise.
     if (out_dir.empty()) out_dir = fs::path(input).parent_path().string();

@@ -132,8 +132,8 @@ int run_run(const std::vector<std::string>& args) {
   write_mdp_json(mdp, (out / "mdp.json").string());
   write_all_exports(mdp, sc, out.string(), console, /*robust=*/false);  // written below, with the schedules
   // Said now, before the long validation, and again in report.md.
-  std::vector<std::string> warnings = abstraction_warnings(sc, ab, mdp);
-  for (const std::string& w : warnings) console.warning(w);
+  Findings found = abstraction_findings(sc, ab, mdp);
+  found.print(console);
   std::optional<TriangularMdp> held_mdp;
   if (held.enabled) {
     held_mdp = abstract_held_out(sc, ab, held_seed);
@@ -186,9 +186,10 @@ int run_run(const std::vector<std::string>& args) {
   }
   write_validation_outputs(results, sc, out.string());
   const double t_validate = seconds_since(t2);
-  for (const std::string& w : validation_warnings(sc, results)) {
-    console.warning(w);
-    warnings.push_back(w);
+  {
+    const Findings validation = validation_findings(sc, results);
+    validation.print(console);
+    found.add(validation);
   }
 
   // 4. Figures and the report.
@@ -203,7 +204,7 @@ int run_run(const std::vector<std::string>& args) {
   in.mdp = &mdp;
   in.design = &design;
   in.validation = &results;
-  in.warnings = warnings;
+  in.warnings = found.warnings;
   for (const std::string& f : figures.files)
     if (f.size() > 4 && f.substr(f.size() - 4) == ".svg") in.figures.push_back(f);
   for (const std::string& f : figures.missing)

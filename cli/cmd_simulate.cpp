@@ -129,7 +129,7 @@ int run_simulate(const std::vector<std::string>& args) {
   write_validation_outputs(results, sc, staged.path());
   staged.commit();
   console.out() << validation_table(results);
-  for (const std::string& w : validation_warnings(sc, results)) console.warning(w);
+  validation_findings(sc, results).print(console);
   console.result() << verdict_line(results) << "\n";
   console.result() << fmt::format("wrote {}\n", (fs::path(dest_dir) / "validation.json").string());
   if (beside_run)

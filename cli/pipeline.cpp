@@ -253,21 +253,38 @@ std::string obstacle_between(const Scenario& sc, int i) {
 
 }  // namespace
 
-std::vector<std::string> abstraction_warnings(const Scenario& sc, const AbstractionOptions& ab,
-                                              const TriangularMdp& mdp) {
-  std::vector<std::string> warnings;
+void Findings::print(const Console& console) const {
+  for (const std::string& w : warnings) console.warning(w);
+  for (const std::string& n : notes) console.note(n);
+}
+
+void Findings::add(const Findings& other) {
+  warnings.insert(warnings.end(), other.warnings.begin(), other.warnings.end());
+  notes.insert(notes.end(), other.notes.begin(), other.notes.end());
+}
+
+namespace {
+// Timeouts in at least this share of the on-law runs make a warning, fewer a note: a handful in
+// 10^5 moves no estimate beyond its standard error.
+constexpr double kTimeoutWarningShare = 1e-3;
+}  // namespace
+
+Findings abstraction_findings(const Scenario& sc, const AbstractionOptions& ab, const TriangularMdp& mdp) {
+  Findings found;
+  std::vector<std::string>& warnings = found.warnings;
   if (const std::uint64_t t = mdp.provenance().timeouts; t > 0) {
     // Each on and sbo choice runs all N particles through an on-law until its trigger.
     std::uint64_t on_runs = 0;
     for (const MdpState& st : mdp.states())
       for (const Choice& c : st.choices)
         if (st.reached > 0 && (c.action == Action::on || c.action == Action::sbo)) on_runs += mdp.particles();
-    warnings.push_back(fmt::format(
+    const double share = on_runs > 0 ? static_cast<double>(t) / static_cast<double>(on_runs) : 1.0;
+    (share >= kTimeoutWarningShare ? found.warnings : found.notes).push_back(fmt::format(
         "{} of the {} particles the abstraction ran through an on-law ({:.3g}%) did not trigger "
         "(controller.eps_mean_m {}, eps_var {}) and ended the law unconverged at controller.timeout_s ({} s), so "
         "those on-laws' durations and energies are the timeout's, not the trigger's: loosen eps_mean_m / eps_var so "
         "that the filter can converge",
-        t, on_runs, on_runs > 0 ? 100.0 * static_cast<double>(t) / static_cast<double>(on_runs) : 0.0,
+        t, on_runs, 100.0 * share,
         sc.controller.eps_mean_m, sc.controller.eps_var, sc.controller.timeout_s));
   }
   BuildOptions build;
@@ -294,17 +311,19 @@ std::vector<std::string> abstraction_warnings(const Scenario& sc, const Abstract
       warnings.push_back("every schedule collides with probability 1");
     }
   }
-  return warnings;
+  return found;
 }
 
-std::vector<std::string> validation_warnings(const Scenario& sc, const std::vector<ValidationResult>& results) {
-  std::vector<std::string> warnings;
+Findings validation_findings(const Scenario& sc, const std::vector<ValidationResult>& results) {
+  Findings found;
   for (const ValidationResult& r : results)
     if (r.timeouts > 0)
-      warnings.push_back(fmt::format("schedule {}: {} on-laws of its {} closed-loop runs ended at controller.timeout_s "
-                                     "({} s) without triggering",
-                                     r.name, r.timeouts, r.runs, sc.controller.timeout_s));
-  return warnings;
+      (static_cast<double>(r.timeouts) >= kTimeoutWarningShare * static_cast<double>(r.runs) ? found.warnings
+                                                                                           : found.notes)
+          .push_back(fmt::format("schedule {}: {} on-laws of its {} closed-loop runs ended at controller.timeout_s "
+                                 "({} s) without triggering",
+                                 r.name, r.timeouts, r.runs, sc.controller.timeout_s));
+  return found;
 }
 
 }  // namespace tradeoff::cli

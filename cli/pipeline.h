@@ -105,13 +105,20 @@ double seconds_since(std::chrono::steady_clock::time_point t);
 void print_abstraction_summary(std::ostream& out, const Scenario& sc, const TriangularMdp& mdp,
                                const BuildStats& stats);
 
-// What may make an abstraction other than what was asked, one line each (docs/outputs.md, "On the
-// terminal"): on-law particles that hit controller.timeout_s, an automatic window that cannot
-// prune at this particle count, a route on which every schedule collides. Commands print them as
-// warnings (also under --quiet), and `run` repeats them in report.md.
-std::vector<std::string> abstraction_warnings(const Scenario& sc, const AbstractionOptions& ab,
-                                              const TriangularMdp& mdp);
-// The same for closed-loop runs whose on-law hit controller.timeout_s.
-std::vector<std::string> validation_warnings(const Scenario& sc, const std::vector<ValidationResult>& results);
+// What a command found that may make its results other than what was asked (docs/outputs.md, "On
+// the terminal"): warnings (shown also under --quiet, and `run` repeats them at the top of
+// report.md) and notes of the same kind too small to matter (dropped by --quiet).
+struct Findings {
+  std::vector<std::string> warnings, notes;
+  void print(const Console& console) const;
+  void add(const Findings& other);
+};
+// On-law particles that hit controller.timeout_s (a warning from 0.1% of the on-law runs, a note
+// below), an automatic window that cannot prune at this particle count, a route on which every
+// schedule collides.
+Findings abstraction_findings(const Scenario& sc, const AbstractionOptions& ab, const TriangularMdp& mdp);
+// Closed-loop runs whose on-law hit controller.timeout_s, per schedule (a warning from 0.1% of
+// its runs, a note below).
+Findings validation_findings(const Scenario& sc, const std::vector<ValidationResult>& results);
 
 }  // namespace tradeoff::cli
