@@ -94,7 +94,12 @@ TEST(MemoryCap, HugeWorkspaceAbstractsWithinTheCap) {
   const auto r = run_cli({"abstract", scenario, "-o", out, "-N", "100", "-j", "1", "-q", "--max-memory", "100"},
                          scratch.path());
   EXPECT_EQ(r.exit_code, 0) << r.err;
+#if !defined(__SANITIZE_ADDRESS__)
+  // 14 MB in the Release build. Under AddressSanitizer the peak is the sanitizer's (its shadow,
+  // redzones and instrumented code: about 90 MB here even with no quarantine), not the tool's,
+  // so the sanitizer pass checks the refusal rules and this bound is the Release pass's.
   EXPECT_LT(r.max_rss_kib, 100 * 1024) << "peak memory above --max-memory 100";
+#endif
   EXPECT_TRUE(std::filesystem::exists(out + "/mdp.json"));
 }
 
