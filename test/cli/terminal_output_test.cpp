@@ -9,6 +9,7 @@
 #include <regex>
 
 #include "cli_runner.h"
+#include "test/reliability/scratch_dir.h"
 
 namespace tradeoff {
 namespace {
@@ -19,25 +20,17 @@ using testing::slurp;
 
 class TerminalOutput : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("tradeoff-terminal-" + std::to_string(::getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   // tiny.yaml with `from` replaced by `to` (which must occur), written into the test's folder.
   std::string tiny_variant(const std::string& name, const std::string& from, const std::string& to) {
     std::string text = slurp(tiny_);
     const auto at = text.find(from);
     EXPECT_NE(at, std::string::npos) << from;
     if (at != std::string::npos) text.replace(at, from.size(), to);
-    const std::string path = (dir_ / (name + ".yaml")).string();
+    const std::string path = scratch_ / (name + ".yaml");
     std::ofstream(path) << text;
     return path;
   }
-  std::string out(const std::string& name) const { return (dir_ / name).string(); }
+  std::string out(const std::string& name) const { return scratch_ / name; }
 
   static std::vector<std::string> lines(const std::string& text) {
     std::vector<std::string> v;
@@ -46,7 +39,8 @@ class TerminalOutput : public ::testing::Test {
     return v;
   }
 
-  fs::path dir_;
+  testing::ScratchDir scratch_;
+  const fs::path dir_{scratch_.path()};
   const std::string tiny_ = std::string(TRADEOFF_SOURCE_DIR) + "/scenarios/tiny.yaml";
   const std::string open_ = std::string(TRADEOFF_SOURCE_DIR) + "/scenarios/unicycle-open.yaml";
 };
@@ -145,7 +139,7 @@ TEST_F(TerminalOutput, SimulateAfterRunLeavesRunsValidationAsTheReportShowsIt) {
   const std::string o = out("run");
   ASSERT_EQ(run_cli({"run", tiny_, "-o", o, "-N", "100", "-R", "20", "--no-figures", "-q"}, dir_.string()).exit_code, 0);
   const std::string before = slurp(o + "/validation.json");
-  const std::string sched = (dir_ / "again.csv").string();
+  const std::string sched = scratch_ / "again.csv";
   fs::copy_file(o + "/schedules/sigma_off.csv", sched);
   const auto s = run_cli({"simulate", o, "--schedule", sched, "-R", "30"}, dir_.string());
   ASSERT_EQ(s.exit_code, 0) << s.err;
