@@ -73,16 +73,22 @@ void write_prism_props(const TriangularMdp& mdp, std::ostream& out, const Proper
     // energy-duration trade-off is left to the 4-objective set of model-games.props.
   }
   if (mdp.is_triangular()) {
-    // The waypoint formulas of model.prism; a literal k, because an undefined constant here would
-    // stop PRISM from running the whole file without -const.
-    const std::string k = std::to_string(example_waypoint(mdp));
-    const std::string other = "another k: edit it, or run -pf 'const int k; Pmax=? [ wp<k U \"coll\" ]' -const k=1:" +
-                              std::to_string(mdp.waypoints());
-    p.add("largest probability of a collision before waypoint " + k +
-              " (on a step that starts before it);\n// " + other,
-          "Pmax=? [ wp<" + k + " U \"coll\" ]");
-    p.add("smallest probability of a collision before waypoint " + k, "Pmin=? [ wp<" + k + " U \"coll\" ]");
-    p.add("largest probability of being localized at waypoint " + k, "Pmax=? [ F (wp=" + k + " & \"localized\") ]");
+    // Waypoint properties over the state variable s, not model.prism's formulas, so that this file
+    // also runs on the explicit import (which has no formulas): s < (the index of s_k^0) is wp<k,
+    // the states before waypoint k, and s_k^k is "localized at waypoint k". A literal k, because an
+    // undefined constant here would stop PRISM from running the whole file without -const.
+    const int kw = example_waypoint(mdp);
+    const std::string k = std::to_string(kw), first = std::to_string(mdp.decision_state(kw, 0)),
+                      localized = std::to_string(mdp.decision_state(kw, kw));
+    p.add("largest probability of a collision before waypoint " + k + " (on a step that starts before it; s<" +
+              first + " is model.prism's wp<" + k +
+              ");\n// another k on model.prism: -pf 'const int k; Pmax=? [ wp<k U \"coll\" ]' -const k=1:" +
+              std::to_string(mdp.waypoints()),
+          "Pmax=? [ s<" + first + " U \"coll\" ]");
+    p.add("smallest probability of a collision before waypoint " + k, "Pmin=? [ s<" + first + " U \"coll\" ]");
+    p.add("largest probability of being localized at waypoint " + k + " (s=" + localized + " is s_" + k + "^" + k +
+              ", model.prism's wp=" + k + " & \"localized\")",
+          "Pmax=? [ F s=" + localized + " ]");
   }
 }
 

@@ -48,10 +48,11 @@ TEST(PrismPropsWriter, PrismPropertiesAreTheDocumentedQueries) {
   EXPECT_EQ(p[5], "Pmax=? [ F \"targ\" ]");
   EXPECT_EQ(p[6], "Pmin=? [ F \"coll\" ]");
   EXPECT_EQ(p[7], "multi(R{\"energy\"}min=? [ C ])");
-  // The waypoint properties over model.prism's formulas, at the middle waypoint (n = 2: k = 1).
-  EXPECT_EQ(p[11], "Pmax=? [ wp<1 U \"coll\" ]");
-  EXPECT_EQ(p[12], "Pmin=? [ wp<1 U \"coll\" ]");
-  EXPECT_EQ(p[13], "Pmax=? [ F (wp=1 & \"localized\") ]");
+  // The waypoint properties at the middle waypoint (n = 2: k = 1), over s so that the explicit
+  // import runs them too: s_1^0 is state 1 (wp<1 is s<1), s_1^1 state 2.
+  EXPECT_EQ(p[11], "Pmax=? [ s<1 U \"coll\" ]");
+  EXPECT_EQ(p[12], "Pmin=? [ s<1 U \"coll\" ]");
+  EXPECT_EQ(p[13], "Pmax=? [ F s=2 ]");
   EXPECT_EQ(properties(props(false, true)), p);  // the duration objective adds nothing to model.props
 }
 

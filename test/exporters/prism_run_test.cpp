@@ -223,7 +223,15 @@ TEST_P(RealPrism, ModelPropsOnTheExplicitImportFailOnlyAtPropertyFiveAsAnnounced
   ASSERT_NE(checked, std::string::npos) << log;
   EXPECT_LT(checked, log.find("Invalid reward structure index"));
   const auto r = results(log);
-  ASSERT_EQ(r.size(), GetParam().duration ? 10u : 8u) << log;
+  // Every property of the file but 5 has its result, the duration and waypoint ones included.
+  std::size_t properties = 0;
+  {
+    std::istringstream props(test::read_file(dir + "/model.props"));
+    for (std::string line; std::getline(props, line);)
+      if (!line.empty() && line.rfind("//", 0) != 0) ++properties;
+  }
+  ASSERT_GE(properties, 12u);
+  ASSERT_EQ(r.size(), properties - 1) << log;
   const auto on_model = results(run_prism(prism, dir, {"model.prism", "model.props", "-prop", "5"}));
   ASSERT_EQ(on_model.size(), 1u);
   if (r[3] == "NaN" || on_model[0] == "NaN")
