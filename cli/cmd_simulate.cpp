@@ -138,8 +138,9 @@ int run_simulate(const std::vector<std::string>& args) {
   return kOk;
 }
 
-TRADEOFF_REGISTER_COMMAND("simulate", "closed-loop Monte-Carlo validation of schedules (OUT/validation.json)", 50,
-                          run_simulate);
+TRADEOFF_REGISTER_COMMAND("simulate",
+                          "closed-loop Monte-Carlo validation of schedules (OUT/validation.json; OUT/simulate/ after run)",
+                          50, run_simulate);
 
 }  // namespace
 }  // namespace tradeoff::cli
