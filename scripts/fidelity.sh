@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Predicted versus simulated at every Pareto vertex of a finished `tradeoff run` directory OUT:
-# writes OUT/fidelity/ (one schedule per vertex, validation.json/csv) and prints a summary.
+# writes OUT/fidelity/ (one schedule per vertex in vertices/, validation.json/csv) and prints a summary.
 #
 # usage: scripts/fidelity.sh OUT [RUNS] [TRADEOFF]
 # OUT/validation.json of `run` is left alone: the vertices are validated in OUT/fidelity/, which
@@ -16,7 +16,7 @@ for f in mdp.json scenario.yaml pareto.csv; do
 done
 dir=$out/fidelity
 rm -rf "$dir.tmp"
-mkdir -p "$dir.tmp/schedules"
+mkdir -p "$dir.tmp/vertices"
 cp "$out/mdp.json" "$out/scenario.yaml" "$dir.tmp/"
 held=()
 if [ -f "$out/mdp-held-out.json" ]; then
@@ -26,8 +26,8 @@ fi
 vertices=$(($(wc -l < "$out/pareto.csv") - 1))
 args=()
 for k in $(seq 1 "$vertices"); do
-  "$tool" schedule "$out" --vertex "$k" -o "$dir.tmp/schedules/vertex-$k.csv" > /dev/null
-  args+=(--schedule "$dir.tmp/schedules/vertex-$k.csv")
+  "$tool" schedule "$out" --vertex "$k" -o "$dir.tmp/vertices/vertex-$k.csv" > /dev/null
+  args+=(--schedule "$dir.tmp/vertices/vertex-$k.csv")
 done
 "$tool" simulate "$dir.tmp" "${args[@]}" "${held[@]}" --runs "$runs" -q > "$dir.tmp/simulate.txt"
 rm -rf "$dir"
