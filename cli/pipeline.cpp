@@ -271,7 +271,6 @@ constexpr double kTimeoutWarningShare = 1e-3;
 
 Findings abstraction_findings(const Scenario& sc, const AbstractionOptions& ab, const TriangularMdp& mdp) {
   Findings found;
-  std::vector<std::string>& warnings = found.warnings;
   if (const std::uint64_t t = mdp.provenance().timeouts; t > 0) {
     // Each on and sbo choice runs all N particles through an on-law until its trigger.
     std::uint64_t on_runs = 0;
@@ -287,13 +286,11 @@ Findings abstraction_findings(const Scenario& sc, const AbstractionOptions& ab, 
         t, on_runs, 100.0 * share,
         sc.controller.eps_mean_m, sc.controller.eps_var, sc.controller.timeout_s));
   }
-  BuildOptions build;
-  if (!ab.window.empty()) build.window = parse_window(ab.window);
-  if (!ab.window_epsilon.empty()) build.window_epsilon = std::stod(ab.window_epsilon);  // checked when built
-  const AbstractionWindow w = resolve_window(sc, build);
+  // The window the abstraction was built with: the same options, parsed by the same code.
+  const AbstractionWindow w = resolve_window(sc, build_options(ab));
   const double particles = static_cast<double>(mdp.particles());
   if (w.mode == AbstractionWindow::Mode::automatic && w.epsilon * particles <= 1.0)
-    warnings.push_back(fmt::format(
+    found.warnings.push_back(fmt::format(
         "window auto prunes nothing at {} particles: epsilon {:g} of them is {:.3g} particle(s), so a diagonal would "
         "stop only once none of its particles survive, and the whole triangle was built; give epsilon above 1/N = "
         "{:.3g} (abstraction.window_epsilon or --window-epsilon), a fixed window K, or more particles",
@@ -302,13 +299,13 @@ Findings abstraction_findings(const Scenario& sc, const AbstractionOptions& ab, 
     const int i = cc->last_decision_point_reached;
     if (i < mdp.waypoints()) {
       const std::string wall = obstacle_between(sc, i);
-      warnings.push_back(fmt::format(
+      found.warnings.push_back(fmt::format(
           "every schedule collides with probability 1: no particle gets past waypoint {} ({}), and all collide on the "
           "way to waypoint {} (trajectory.waypoints[{}]){}; waypoints must be joined by free space, not only lie in it",
           i, i == 0 ? "the initial state" : fmt::format("trajectory.waypoints[{}]", i - 1), i + 1, i,
           wall.empty() ? "" : fmt::format(": the straight line between them crosses obstacle '{}'", wall)));
     } else {
-      warnings.push_back("every schedule collides with probability 1");
+      found.warnings.push_back("every schedule collides with probability 1");
     }
   }
   return found;
