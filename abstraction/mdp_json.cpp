@@ -1,5 +1,6 @@
 #include "abstraction/mdp_json.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -17,6 +18,8 @@ namespace {
 
 // The most waypoints an mdp.json may declare (a scenario has at most 2000).
 constexpr int kMaxMdpWaypoints = 100000;
+// The most localization modules it may name.
+constexpr std::size_t kMaxMdpModules = 64;
 
 using nlohmann::ordered_json;
 
@@ -31,9 +34,9 @@ const char* kind_name(StateKind k) {
 }
 
 // Doubles are written with 17 significant digits so that reading them back is exact.
-ordered_json choice_json(const Choice& c, bool triangular) {
+ordered_json choice_json(const TriangularMdp& mdp, const Choice& c, bool triangular) {
   ordered_json j;
-  j["action"] = action_name(c.action);
+  j["action"] = mdp.action_label(c);
   j["energy_j"] = c.energy_j;
   j["energy_loc_j"] = c.energy_loc_j;
   j["duration_s"] = c.duration_s;
@@ -157,6 +160,9 @@ void write_mdp_json(const TriangularMdp& mdp, std::ostream& out) {
   }
   root["waypoints"] = mdp.waypoints();
   root["particles"] = mdp.particles();
+  // Written only with two or more modules, so that a one-module file stays as it was.
+  const bool modular = mdp.modules() >= 2;
+  if (modular) root["modules"] = mdp.module_names();
   root["initial"] = mdp.initial();
   ordered_json states = ordered_json::array();
   for (StateId s = 0; s < mdp.state_count(); ++s) {
@@ -166,10 +172,11 @@ void write_mdp_json(const TriangularMdp& mdp, std::ostream& out) {
     js["kind"] = kind_name(st.kind);
     js["i"] = st.i;
     js["j"] = st.j;
+    if (modular && st.kind == StateKind::decision) js["m"] = st.m;
     js["reached"] = st.reached;
     if (!st.built) js["built"] = false;
     ordered_json cs = ordered_json::array();
-    for (const Choice& c : st.choices) cs.push_back(choice_json(c, mdp.is_triangular()));
+    for (const Choice& c : st.choices) cs.push_back(choice_json(mdp, c, mdp.is_triangular()));
     js["choices"] = std::move(cs);
     states.push_back(std::move(js));
   }
@@ -207,14 +214,36 @@ TriangularMdp read_mdp_json(std::istream& in, const std::string& source) {
 
   std::vector<MdpState> states(jstates.size());
   std::uint64_t particles = 0;
+  // The layout of a triangular MDP, which names its modules and actions; empty for a general one.
+  TriangularMdp layout;
   if (n >= 0) {
     if (n < 1 || n > kMaxMdpWaypoints) r.fail("waypoints", "expected 1..100000 (or -1 for a general MDP)");
     particles = r.unsigned_int(r.get(root, "particles", "(root)"), "particles");
     if (particles == 0) r.fail("particles", "expected a positive integer");
-    const std::size_t expected = static_cast<std::size_t>(n + 1) * static_cast<std::size_t>(n + 2) / 2 + 3;
+    std::vector<std::string> modules;
+    if (root.contains("modules")) {
+      const auto& jm = root["modules"];
+      if (!jm.is_array() || jm.size() < 2 || jm.size() > kMaxMdpModules)
+        r.fail("modules", "expected the names of 2 to " + std::to_string(kMaxMdpModules) +
+                              " localization modules (a one-module MDP has no \"modules\")");
+      for (std::size_t k = 0; k < jm.size(); ++k) {
+        const std::string path = "modules[" + std::to_string(k) + "]";
+        std::string name = r.string(jm[k], path);
+        if (!is_module_name(name))
+          r.fail(path, "expected an identifier (a letter, then letters, digits or _); got \"" + name + "\"");
+        if (std::find(modules.begin(), modules.end(), name) != modules.end())
+          r.fail(path, "the module name \"" + name + "\" appears twice");
+        modules.push_back(std::move(name));
+      }
+    }
+    const std::size_t k = modules.empty() ? 1 : modules.size();
+    const auto nn = static_cast<std::size_t>(n);
+    const std::size_t expected = (nn + 1) + k * (nn + 1) * nn / 2 + 3;
     if (jstates.size() != expected)
-      r.fail("states", "expected " + std::to_string(expected) + " states for " + std::to_string(n) +
-                           " waypoints, found " + std::to_string(jstates.size()));
+      r.fail("states", "expected " + std::to_string(expected) + " states for " + std::to_string(n) + " waypoints" +
+                           (k > 1 ? " and " + std::to_string(k) + " modules" : std::string()) + ", found " +
+                           std::to_string(jstates.size()));
+    layout = TriangularMdp(static_cast<int>(n), particles, std::move(modules));
   } else if (n != -1) {
     r.fail("waypoints", "expected a positive count, or -1 for a general MDP");
   }
@@ -227,6 +256,10 @@ TriangularMdp read_mdp_json(std::istream& in, const std::string& source) {
     st.kind = parse_kind(r.string(r.get(js, "kind", path), path + ".kind"), path + ".kind");
     st.i = r.index(r.get(js, "i", path), path + ".i");
     st.j = r.index(r.get(js, "j", path), path + ".j");
+    if (js.contains("m")) {
+      if (n < 0 || layout.modules() < 2) r.fail(path + ".m", "expected a module index only in an MDP with \"modules\"");
+      st.m = json_integer<int>(js["m"], source, path + ".m", 0, layout.modules() - 1);
+    }
     st.reached = r.unsigned_int(r.get(js, "reached", path), path + ".reached");
     if (n >= 0 && st.reached > particles)
       r.fail(path + ".reached", "expected at most the particle count " + std::to_string(particles) + ", got " +
@@ -241,9 +274,21 @@ TriangularMdp read_mdp_json(std::istream& in, const std::string& source) {
       const std::string cpath = path + ".choices[" + std::to_string(c) + "]";
       Choice ch;
       const std::string an = r.string(r.get(jc[c], "action", cpath), cpath + ".action");
-      auto a = action_from_name(an);
-      if (!a) r.fail(cpath + ".action", "expected on, off, sbo, end or stay; got \"" + an + "\"");
-      ch.action = *a;
+      if (n >= 0 && layout.modules() >= 2) {
+        const auto a = layout.parse_action_label(an);
+        if (!a) {
+          std::string names;
+          for (const std::string& mn : layout.module_names()) names += (names.empty() ? "" : ", ") + mn;
+          r.fail(cpath + ".action", "expected on:M, off, sbo:M, end or stay with M one of the modules (" + names +
+                                        "); got \"" + an + "\"");
+        }
+        ch.action = a->first;
+        ch.module = a->second;
+      } else {
+        auto a = action_from_name(an);
+        if (!a) r.fail(cpath + ".action", "expected on, off, sbo, end or stay; got \"" + an + "\"");
+        ch.action = *a;
+      }
       ch.energy_j = r.number(r.get(jc[c], "energy_j", cpath), cpath + ".energy_j");
       ch.energy_loc_j = r.number(r.get(jc[c], "energy_loc_j", cpath), cpath + ".energy_loc_j");
       ch.duration_s = r.number(r.get(jc[c], "duration_s", cpath), cpath + ".duration_s");
@@ -288,14 +333,15 @@ TriangularMdp read_mdp_json(std::istream& in, const std::string& source) {
 
   TriangularMdp mdp;
   if (n >= 0) {
-    mdp = TriangularMdp(static_cast<int>(n), particles);
+    mdp = std::move(layout);
     // Written for every MDP, read for a general one; here it must be the layout's.
     if (root.contains("initial") && r.unsigned_int(root["initial"], "initial") != mdp.initial())
       r.fail("initial", "expected " + std::to_string(mdp.initial()) + ", the initial state of the triangular layout");
     for (std::size_t s = 0; s < states.size(); ++s) {
       const MdpState& want = mdp.state(static_cast<StateId>(s));
-      if (want.kind != states[s].kind || want.i != states[s].i || want.j != states[s].j)
-        r.fail("states[" + std::to_string(s) + "]", "kind/i/j do not match the triangular layout");
+      if (want.kind != states[s].kind || want.i != states[s].i || want.j != states[s].j || want.m != states[s].m)
+        r.fail("states[" + std::to_string(s) + "]",
+               std::string(mdp.modules() >= 2 ? "kind/i/j/m" : "kind/i/j") + " do not match the triangular layout");
       mdp.state(static_cast<StateId>(s)) = std::move(states[s]);
     }
   } else {

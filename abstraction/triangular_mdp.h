@@ -1,5 +1,6 @@
 // TriangularMdp: the finite MDP the abstraction builds (DESIGN.md "The abstraction"): states
-// s_i^j (decision point i, last localized at waypoint j) plus absorbing coll, targ, free.
+// s_i^{j,m} (decision point i, last localized at waypoint j, by module m) plus absorbing coll,
+// targ, free. With one localization module it is the paper's s_i^j.
 // Solver, exporters and driver read it; it holds no Eigen types and no simulation state.
 // Transition probabilities are exact: counts k out of `particles()`.
 #pragma once
@@ -19,6 +20,10 @@ const char* action_name(Action a);
 std::optional<Action> action_from_name(const std::string& name);
 
 using StateId = std::uint32_t;
+
+// A localization module's name as actions and files carry it: a letter, then letters, digits or
+// '_' (so that "on_NAME" is a PRISM action and "on:NAME" a label nobody has to quote).
+bool is_module_name(const std::string& name);
 
 struct Transition {
   StateId target;
@@ -58,6 +63,9 @@ struct Choice {
   // Written by the abstraction for every choice with a non-zero reward; absent in MDPs read from
   // version-1 mdp.json or from explicit files, whose rewards then have no error bar.
   std::optional<RewardSpread> spread{};
+  // The localization module that on and sbo switch on (0..K-1, docs/semantics.md "Several
+  // localization modules"); 0 for every other action, and for every action of a one-module MDP.
+  int module = 0;
 };
 
 // A choice's three rewards in RewardSpread's order: energy_j, energy_loc_j, duration_s.
@@ -78,6 +86,9 @@ struct MdpState {
   // False for the states s_i^j beyond the bounded window: never simulated, reached by no
   // transition, laid out as unreachable states so that the triangle keeps its indices.
   bool built = true;
+  // The module that localized the robot at waypoint j (0..K-1) when j >= 1; 0 for j = 0 (the
+  // start, where the robot is localized by no module) and for the absorbing states.
+  int m = 0;
 };
 
 // Facts about how the MDP was made, carried into every exported file's header.
@@ -110,16 +121,33 @@ inline constexpr double kMaxRewardMagnitude = 1e12;
 class TriangularMdp {
  public:
   TriangularMdp() = default;
-  // An MDP with the triangular state space for n waypoints, no choices yet.
-  TriangularMdp(int n_waypoints, std::uint64_t particles);
+  // An MDP with the triangular state space for n waypoints and one state s_i^{j,m} per module m
+  // for j >= 1 (module_names: one per module, identifiers; empty for one unnamed module), no
+  // choices yet.
+  TriangularMdp(int n_waypoints, std::uint64_t particles, std::vector<std::string> module_names = {});
 
   int waypoints() const { return n_; }
+  // K, the localization modules (1 for a general MDP).
+  int modules() const { return modules_; }
+  // Their names, one per module; empty for a one-module MDP whose module has no name.
+  const std::vector<std::string>& module_names() const { return module_names_; }
+  // The name an action carries in every file and table: "on", "off", "sbo", "end", "stay", and
+  // with two or more modules "on:NAME" and "sbo:NAME" (a one-module MDP keeps the paper's names).
+  std::string action_label(const Choice& c) const;
+  // The choice's action and module for such a label; nullopt if the label names no action or no
+  // module of this MDP.
+  std::optional<std::pair<Action, int>> parse_action_label(const std::string& label) const;
   std::uint64_t particles() const { return particles_; }
   std::size_t state_count() const { return states_.size(); }
   std::size_t choice_count() const;
 
-  // Index of s_i^j: i(i+1)/2 + j. Absorbing states follow the triangle.
-  StateId decision_state(int i, int j) const;
+  // Index of s_i^{j,m}: row i holds s_i^0 and then s_i^{j,m} for j = 1..i, m = 0..K-1, so the
+  // index is i + K i(i-1)/2 + (j = 0 ? 0 : 1 + (j-1) K + m); with one module i(i+1)/2 + j.
+  // Absorbing states follow the triangle. m is ignored (must be 0) for j = 0.
+  StateId decision_state(int i, int j, int m = 0) const;
+  // "s_i^j", or "s_i^j,NAME" for j >= 1 in an MDP with two or more modules; "coll", "targ",
+  // "free"; "state K" in a general MDP.
+  std::string state_label(StateId s) const;
   // The absorbing states; for a general MDP without such a state these return state_count().
   StateId coll() const { return coll_; }
   StateId targ() const { return targ_; }
@@ -155,11 +183,16 @@ class TriangularMdp {
   bool is_triangular() const { return n_ >= 0; }
 
  private:
-  std::size_t triangle_size() const {
-    return static_cast<std::size_t>(n_ + 1) * static_cast<std::size_t>(n_ + 2) / 2;
+  std::size_t triangle_size() const { return row_offset(n_ + 1); }
+  // Index of s_i^0, the first state of row i.
+  std::size_t row_offset(int i) const {
+    const auto ii = static_cast<std::size_t>(i);
+    return ii + static_cast<std::size_t>(modules_) * ii * (ii == 0 ? 0 : ii - 1) / 2;
   }
   int n_ = 0;
   std::uint64_t particles_ = 1;
+  int modules_ = 1;
+  std::vector<std::string> module_names_;
   StateId initial_ = 0;
   StateId coll_ = 0, targ_ = 0, free_ = 0;
   std::vector<MdpState> states_;

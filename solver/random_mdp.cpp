@@ -35,9 +35,92 @@ Choice two_way(Action a, StateId next, StateId coll, double p_coll, std::uint64_
   return c;
 }
 
+// random_triangular_mdp with two or more modules: the same draws per law, then for every module
+// its own on-law risk and duration, and its own boot.
+TriangularMdp random_modular_mdp(const RandomTriangularOptions& o) {
+  const int n = o.waypoints;
+  const std::uint64_t big_n = o.particles;
+  std::vector<std::string> names;
+  for (const RandomModule& rm : o.modules) names.push_back(rm.name);
+  TriangularMdp mdp(n, big_n, names);
+  const int modules = mdp.modules();
+  Uniform u(o.seed);
+  std::vector<double> dt(n + 1), dt_on(n + 1), risk(n + 1);
+  for (int k = 1; k <= n; ++k) {
+    dt[k] = u(2.0, 6.0);
+    dt_on[k] = dt[k] * u(2.0, 5.0);
+    risk[k] = u(0.0, 0.003);
+  }
+  // The final states' draws in the one-module MDP's order (j = 0..n), shared by every module, so
+  // that two copies of one module give the one-module MDP's front.
+  std::vector<double> targ_draw(static_cast<std::size_t>(n + 1));
+  for (double& d : targ_draw) d = u(0.97, 1.0);
+  const StateId coll = mdp.coll();
+  auto off_risk = [&](int k, int since) {
+    const double g = 1.0 + 0.35 * since;
+    return std::min(0.9, risk[k] * g * g);
+  };
+  auto on_choice = [&](int k, int module) {
+    const RandomModule& rm = o.modules[static_cast<std::size_t>(module)];
+    const double d = dt_on[k] * rm.on_time_factor;
+    Choice c = two_way(Action::on, mdp.decision_state(k, k, module), coll, rm.risk_factor * risk[k], big_n,
+                       (o.base_power_w + rm.on_power_w) * d, rm.on_power_w * d, d);
+    c.module = module;
+    return c;
+  };
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= i; ++j)
+      for (int m = 0; m < (j == 0 ? 1 : modules); ++m) {
+        MdpState& s = mdp.state(mdp.decision_state(i, j, m));
+        s.reached = big_n;
+        if (i == n) {
+          const double p_targ =
+              std::clamp((1.0 - 0.015 * (n - j)) * targ_draw[static_cast<std::size_t>(j)], 0.0, 1.0);
+          const auto k = static_cast<std::uint64_t>(std::llround(p_targ * big_n));
+          Choice c{Action::end, {}, 0.0, 0.0, 0.0};
+          if (k > 0) c.transitions.push_back({mdp.targ(), k, k / static_cast<double>(big_n)});
+          if (k < big_n) c.transitions.push_back({mdp.free(), big_n - k, (big_n - k) / static_cast<double>(big_n)});
+          s.choices.push_back(std::move(c));
+          continue;
+        }
+        const int k = i + 1;
+        if (j == i) {
+          if (i == 0)
+            for (int mm = 0; mm < modules; ++mm) s.choices.push_back(on_choice(k, mm));
+          else
+            s.choices.push_back(on_choice(k, m));
+        }
+        s.choices.push_back(two_way(Action::off, mdp.decision_state(k, j, m), coll, off_risk(k, k - j), big_n,
+                                    o.base_power_w * dt[k], 0.0, dt[k]));
+        for (int mm = 0; mm < modules && j < i; ++mm) {
+          const RandomModule& rm = o.modules[static_cast<std::size_t>(mm)];
+          double t = 0.0, survive = 1.0;
+          int to = i;
+          while (to < n && t <= rm.boot_time_s) {
+            ++to;
+            t += dt[to];
+            survive *= 1.0 - off_risk(to, to - j);
+          }
+          if (t <= rm.boot_time_s) continue;
+          // As in the one-module MDP (which it equals for two copies of one module).
+          const double on_s = dt_on[to] * rm.on_time_factor - dt[to] * 0.5;
+          const double duration = t + on_s;
+          Choice c = two_way(Action::sbo, mdp.decision_state(to, to, mm), coll, 1.0 - survive, big_n,
+                             o.base_power_w * duration + rm.boot_energy_j + rm.on_power_w * (duration - rm.boot_time_s),
+                             rm.boot_energy_j + rm.on_power_w * (duration - rm.boot_time_s), duration);
+          c.module = mm;
+          s.choices.push_back(std::move(c));
+        }
+      }
+  mdp.provenance().scenario_name = "random-modular";
+  mdp.provenance().seed = o.seed;
+  return mdp;
+}
+
 }  // namespace
 
 TriangularMdp random_triangular_mdp(const RandomTriangularOptions& o) {
+  if (o.modules.size() >= 2) return random_modular_mdp(o);
   const int n = o.waypoints;
   const std::uint64_t big_n = o.particles;
   TriangularMdp mdp(n, big_n);

@@ -5,10 +5,23 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
+#include <vector>
 
 #include "abstraction/triangular_mdp.h"
 
 namespace tradeoff {
+
+// One localization module of a synthetic MDP with several: its costs, how much its on-law cuts
+// the collision risk, and how long its on-laws take relative to the nominal law.
+struct RandomModule {
+  std::string name;
+  double boot_time_s = 5.0;
+  double boot_energy_j = 40.0;
+  double on_power_w = 8.0;
+  double risk_factor = 0.3;     // on-law risk = this x the law's base risk
+  double on_time_factor = 1.0;  // on-law duration = this x the law's drawn on-law duration
+};
 
 struct RandomTriangularOptions {
   int waypoints = 10;
@@ -18,6 +31,9 @@ struct RandomTriangularOptions {
   double boot_energy_j = 40.0;
   double base_power_w = 42.0;
   double on_power_w = 8.0;
+  // Two or more: an MDP with states s_i^{j,m} and actions on:m / sbo:m (the fields above other
+  // than base_power_w are then unused); empty: the one-module MDP of the fields above.
+  std::vector<RandomModule> modules;
 };
 TriangularMdp random_triangular_mdp(const RandomTriangularOptions& options);
 

@@ -59,6 +59,69 @@ TEST(TriangularMdp, CheckReportsCountsThatDoNotSumToN) {
   EXPECT_NE(mdp.check().find("sum to 3"), std::string::npos);
 }
 
+// With K modules row i holds s_i^0 and K states per j >= 1: |S| = (n+1) + K n(n+1)/2 + 3
+// (docs/semantics.md), which is the one-module triangle for K = 1.
+TEST(TriangularMdp, ModularStateCountFollowsTheSizeFormula) {
+  for (int k = 1; k <= 4; ++k)
+    for (int n = 1; n <= 30; ++n) {
+      std::vector<std::string> names;
+      for (int m = 0; m < k && k > 1; ++m) names.push_back("m" + std::to_string(m));
+      TriangularMdp mdp(n, 10, names);
+      EXPECT_EQ(mdp.modules(), k);
+      EXPECT_EQ(mdp.state_count(), static_cast<std::size_t>((n + 1) + k * n * (n + 1) / 2 + 3))
+          << "n=" << n << " K=" << k;
+    }
+}
+
+TEST(TriangularMdp, IndexesEveryModularStateOnceInTopologicalOrder) {
+  const int n = 6;
+  TriangularMdp mdp(n, 1, {"gnss", "lidar", "uwb"});
+  std::set<StateId> seen;
+  StateId previous = 0;
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= i; ++j)
+      for (int m = 0; m < (j == 0 ? 1 : 3); ++m) {
+        const StateId s = mdp.decision_state(i, j, m);
+        EXPECT_TRUE(seen.insert(s).second);
+        EXPECT_EQ(mdp.state(s).i, i);
+        EXPECT_EQ(mdp.state(s).j, j);
+        EXPECT_EQ(mdp.state(s).m, m);
+        if (s > 0) {
+          EXPECT_EQ(s, previous + 1);  // row by row, j by j, module by module
+        }
+        previous = s;
+      }
+  EXPECT_EQ(mdp.coll(), seen.size());
+  EXPECT_THROW(mdp.decision_state(2, 0, 1), std::out_of_range);  // s_i^0 has no module
+  EXPECT_THROW(mdp.decision_state(2, 1, 3), std::out_of_range);
+  EXPECT_EQ(mdp.state_label(mdp.decision_state(4, 2, 1)), "s_4^2,lidar");
+  EXPECT_EQ(mdp.state_label(mdp.decision_state(4, 0)), "s_4^0");
+}
+
+TEST(TriangularMdp, ActionLabelsNameTheModuleOnlyWithSeveralModules) {
+  TriangularMdp one(2, 1);
+  Choice on{Action::on, {}};
+  EXPECT_EQ(one.action_label(on), "on");
+  EXPECT_EQ(one.parse_action_label("sbo"), (std::pair{Action::sbo, 0}));
+  EXPECT_FALSE(one.parse_action_label("on:lidar").has_value());
+
+  TriangularMdp two(2, 1, {"gnss", "lidar"});
+  on.module = 1;
+  EXPECT_EQ(two.action_label(on), "on:lidar");
+  Choice off{Action::off, {}};
+  EXPECT_EQ(two.action_label(off), "off");
+  for (const char* label : {"on:gnss", "on:lidar", "sbo:gnss", "sbo:lidar", "off", "end", "stay"}) {
+    const auto parsed = two.parse_action_label(label);
+    ASSERT_TRUE(parsed.has_value()) << label;
+    Choice c{parsed->first, {}};
+    c.module = parsed->second;
+    EXPECT_EQ(two.action_label(c), label);
+  }
+  for (const char* label : {"on", "sbo", "off:gnss", "on:uwb", "on:", "boot:gnss"})
+    EXPECT_FALSE(two.parse_action_label(label).has_value()) << label;
+  EXPECT_THROW(TriangularMdp(2, 1, {"gnss", "2d-lidar"}), std::invalid_argument);
+}
+
 TEST(Action, NamesRoundTrip) {
   for (Action a : {Action::on, Action::off, Action::sbo, Action::end, Action::stay})
     EXPECT_EQ(action_from_name(action_name(a)), a);
