@@ -42,15 +42,20 @@ class DiagonalBuilder {
                   std::uint64_t seed)
       : sc_(sc), setup_(setup), n_particles_(particles), seed_(seed) {}
 
-  // Builds every state s_i^j of diagonal j (one forward simulation from B~_j).
-  void build(int j, TriangularMdp& mdp, std::atomic<std::uint64_t>& particle_steps,
+  // Builds every state s_i^{j,m} of diagonal (j, m) (one forward simulation from B~_j^m). Every
+  // module's diagonal draws the same random numbers (common random numbers): the streams are
+  // keyed by (j, i, action) alone, so that modules are compared on the same noise, and two
+  // copies of one module build the same states.
+  void build(int j, int m, TriangularMdp& mdp, std::atomic<std::uint64_t>& particle_steps,
              std::atomic<std::uint64_t>& timeouts, Progress* progress) const {
     const int n = sc_.waypoint_count();
     const std::size_t N = n_particles_;
+    const int modules = setup_.modules();
     const bool on_chain = sc_.belief == BeliefModel::on_chain;
     // Column j needs B~_j and the chain's on-law from it (its own on-choice).
     if (on_chain) wait_for_chain(std::min(j + 2, n + 1));
-    BeliefParticles b = on_chain ? chain_[static_cast<std::size_t>(j)] : initial_belief(j);
+    BeliefParticles b = on_chain ? chain_[static_cast<std::size_t>(m)][static_cast<std::size_t>(j)]
+                                 : initial_belief(j, m);
     std::uint64_t reached = N;
     // The off-belief's surviving fraction since s_j^j: the product of the off-laws' k / N.
     double surviving = 1.0;
@@ -58,16 +63,16 @@ class DiagonalBuilder {
     ParticleLedger ledger;
     std::uint64_t steps = 0, timeouts_here = 0;
     for (int i = j; i <= n; ++i) {
-      MdpState& st = mdp.state(mdp.decision_state(i, j));
+      MdpState& st = mdp.state(mdp.decision_state(i, j, m));
       st.reached = reached;
       if (progress) progress->advance();
       if (beyond_window) {
         st.built = false;
-        add_unreachable_choices(mdp, i, j);
+        add_unreachable_choices(mdp, i, j, m);
         continue;
       }
       if (reached == 0) {
-        add_unreachable_choices(mdp, i, j);
+        add_unreachable_choices(mdp, i, j, m);
         continue;
       }
       if (i == n) {
@@ -78,26 +83,35 @@ class DiagonalBuilder {
         continue;
       }
       if (i == j) {  // on: law i+1 with localization on until its trigger
-        // On the on-chain this law is the one the chain ran from B~_i, streams and all.
-        // Its particles and their timeouts were counted there.
-        if (on_chain) {
-          ledger = chain_on_[static_cast<std::size_t>(i)];
-        } else {
-          BeliefParticles c = b;
-          steps += run_on_law(c, i, ledger, timeouts_here);
+        // s_0^0 offers every module, s_i^{i,m} the one that is on.
+        for (int k = i == 0 ? 0 : m; k < (i == 0 ? modules : m + 1); ++k) {
+          // On the on-chain this law is the one the chain ran from B~_i, streams and all.
+          // Its particles and their timeouts were counted there.
+          if (on_chain) {
+            ledger = chain_on_[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)];
+          } else {
+            BeliefParticles c = b;
+            steps += run_on_law(c, i, k, ledger, timeouts_here);
+          }
+          st.choices.push_back(make_choice(Action::on, mdp.decision_state(i + 1, i + 1, k), survivors(ledger, N),
+                                           mdp.coll(), &ledger, mdp, max_steps({setup_.on_phase(i, k)}), k));
         }
-        st.choices.push_back(make_choice(Action::on, mdp.decision_state(i + 1, i + 1),
-                                         survivors(ledger, N), mdp.coll(), &ledger, mdp,
-                                         max_steps({setup_.on_phase(i)})));
       }
-      const bool sbo = setup_.offers_sbo(i, j);
-      const std::vector<LawPhase> sbo_laws = sbo ? setup_.sbo_phases(i) : std::vector<LawPhase>{};
-      // While the module boots the robot drives exactly as under `off`, so when the boot outlasts
+      // The modules whose boot fits before the last law ends, each with its laws.
+      std::vector<int> sbo_modules;
+      std::vector<std::vector<LawPhase>> sbo_laws;
+      bool any_sbo_from_start = false;
+      for (int k = 0; k < modules; ++k)
+        if (setup_.offers_sbo(i, j, k)) {
+          sbo_modules.push_back(k);
+          sbo_laws.push_back(setup_.sbo_phases(i, k));
+          any_sbo_from_start = any_sbo_from_start || sbo_laws.back().size() == 1;
+        }
+      // While a module boots the robot drives exactly as under `off`, so when the boot outlasts
       // law i+1 the sbo goes on from the off-law's particles (common random numbers) instead of
       // simulating law i+1 twice; otherwise it starts from B~_i^j itself.
-      const bool sbo_continues_off = sbo_laws.size() > 1;
-      BeliefParticles c;
-      if (sbo && !sbo_continues_off) c = b;
+      BeliefParticles before_off;
+      if (any_sbo_from_start) before_off = b;
       // off: law i+1 for Delta t_{i+1} with odometry only; the survivors become s_{i+1}^j.
       std::vector<std::uint32_t> active = all_slots(N);
       ledger.reset(N);
@@ -105,13 +119,16 @@ class DiagonalBuilder {
       steps += setup_.simulator.run(b, setup_.law_phase(i + 1), stream(j, i, kOff, StreamPurpose::process),
                                     stream(j, i, kOff, StreamPurpose::measurement), step_counter, active,
                                     ledger, &timeouts_here);
-      if (sbo) {  // sbo: odometry while booting, then on until law m's trigger
+      for (std::size_t s = 0; s < sbo_modules.size(); ++s) {  // sbo: odometry while booting, then on
+        const int k = sbo_modules[s];
+        const std::vector<LawPhase>& laws = sbo_laws[s];
+        const bool continues_off = laws.size() > 1;
+        BeliefParticles c = continues_off ? b : before_off;
         std::vector<std::uint32_t> sbo_active;
         ParticleLedger sbo_ledger;
         std::uint64_t sbo_counter = 0;
         std::size_t first = 0;
-        if (sbo_continues_off) {
-          c = b;
+        if (continues_off) {
           sbo_active = active;
           sbo_ledger = ledger;
           sbo_ledger.steps_boot = sbo_ledger.steps_total;
@@ -123,12 +140,12 @@ class DiagonalBuilder {
         }
         const RandomStream proc = stream(j, i, kSbo, StreamPurpose::process);
         const RandomStream meas = stream(j, i, kSbo, StreamPurpose::measurement);
-        for (std::size_t k = first; k < sbo_laws.size() && !sbo_active.empty(); ++k)
-          steps += setup_.simulator.run(c, sbo_laws[k], proc, meas, sbo_counter, sbo_active, sbo_ledger,
-                                        &timeouts_here);
-        const int m = sbo_laws.back().law;
-        st.choices.push_back(make_choice(Action::sbo, mdp.decision_state(m, m), survivors(sbo_ledger, N), mdp.coll(),
-                                         &sbo_ledger, mdp, max_steps(sbo_laws)));
+        const LawSimulator& sim = setup_.simulator_for(k);
+        for (std::size_t l = first; l < laws.size() && !sbo_active.empty(); ++l)
+          steps += sim.run(c, laws[l], proc, meas, sbo_counter, sbo_active, sbo_ledger, &timeouts_here);
+        const int to = laws.back().law;
+        st.choices.push_back(make_choice(Action::sbo, mdp.decision_state(to, to, k), survivors(sbo_ledger, N),
+                                         mdp.coll(), &sbo_ledger, mdp, max_steps(laws), k));
       }
       {
         const std::uint64_t k = survivors(ledger, N);
@@ -143,7 +160,7 @@ class DiagonalBuilder {
           reached = 0;
           continue;
         }
-        st.choices.push_back(make_choice(Action::off, mdp.decision_state(i + 1, j), k, mdp.coll(),
+        st.choices.push_back(make_choice(Action::off, mdp.decision_state(i + 1, j, m), k, mdp.coll(),
                                          &ledger, mdp, max_steps({setup_.law_phase(i + 1)})));
         reached = k;
         if (k > 0) {
@@ -163,30 +180,35 @@ class DiagonalBuilder {
   // around it. The on-law uses the on-action's own streams, so diagonal i's `on` choice is
   // exactly this simulation and reuses its ledger. Sequential in i; the columns run beside it,
   // each waiting only for the B~_j it starts from (wait_for_chain).
+  // With several modules every module has its chain (B~_i^m), built side by side, law by law.
   void build_chain(std::atomic<std::uint64_t>& particle_steps, std::atomic<std::uint64_t>& timeouts) {
     const int n = sc_.waypoint_count();
     const std::size_t N = n_particles_;
-    chain_.assign(static_cast<std::size_t>(n) + 1, BeliefParticles{});
-    chain_on_.assign(static_cast<std::size_t>(n), ParticleLedger{});
-    chain_[0] = initial_belief(0);
+    const auto modules = static_cast<std::size_t>(setup_.modules());
+    chain_.assign(modules, std::vector<BeliefParticles>(static_cast<std::size_t>(n) + 1));
+    chain_on_.assign(modules, std::vector<ParticleLedger>(static_cast<std::size_t>(n)));
+    for (std::size_t m = 0; m < modules; ++m) chain_[m][0] = initial_belief(0, 0);
     publish_chain(1);
     std::uint64_t steps = 0, timeouts_here = 0;
     for (int i = 0; i < n; ++i) {
-      BeliefParticles c = chain_[static_cast<std::size_t>(i)];
-      ParticleLedger& ran = chain_on_[static_cast<std::size_t>(i)];
-      steps += run_on_law(c, i, ran, timeouts_here);
-      std::vector<std::uint32_t> alive;
-      for (std::size_t p = 0; p < N; ++p)
-        if (!ran.collided[p]) alive.push_back(static_cast<std::uint32_t>(p));
-      if (alive.empty()) {  // nothing survives: fall back to the nominal belief
-        chain_[static_cast<std::size_t>(i) + 1] = initial_belief(i + 1);
-      } else {
-        resample(c, alive, N, stream(i + 1, i + 1, kChain, StreamPurpose::resample).uniform(0, 0));
-        const NominalLaw& law = setup_.chain.law(i + 1);
-        c.P = law.q;
-        c.nominal = law.belief_mean;
-        c.steps_since_measurement = 0;  // the trigger fires on a measurement
-        chain_[static_cast<std::size_t>(i) + 1] = std::move(c);
+      for (std::size_t m = 0; m < modules; ++m) {
+        const int module = static_cast<int>(m);
+        BeliefParticles c = chain_[m][static_cast<std::size_t>(i)];
+        ParticleLedger& ran = chain_on_[m][static_cast<std::size_t>(i)];
+        steps += run_on_law(c, i, module, ran, timeouts_here);
+        std::vector<std::uint32_t> alive;
+        for (std::size_t p = 0; p < N; ++p)
+          if (!ran.collided[p]) alive.push_back(static_cast<std::uint32_t>(p));
+        if (alive.empty()) {  // nothing survives: fall back to the nominal belief
+          chain_[m][static_cast<std::size_t>(i) + 1] = initial_belief(i + 1, module);
+        } else {
+          resample(c, alive, N, stream(i + 1, i + 1, kChain, StreamPurpose::resample).uniform(0, 0));
+          const NominalLaw& law = setup_.chain_for(module).law(i + 1);
+          c.P = law.q;
+          c.nominal = law.belief_mean;
+          c.steps_since_measurement = 0;  // the trigger fires on a measurement
+          chain_[m][static_cast<std::size_t>(i) + 1] = std::move(c);
+        }
       }
       publish_chain(i + 2);
     }
@@ -215,11 +237,12 @@ class DiagonalBuilder {
 
   // The `on` action at s_i^i: law i+1 on all N particles of `c` with localization on until its
   // trigger, on the streams of (j = i, i, on). Returns the particle-steps; `ledger` holds the rest.
-  std::uint64_t run_on_law(BeliefParticles& c, int i, ParticleLedger& ledger, std::uint64_t& timeouts) const {
+  std::uint64_t run_on_law(BeliefParticles& c, int i, int module, ParticleLedger& ledger,
+                           std::uint64_t& timeouts) const {
     std::vector<std::uint32_t> active = all_slots(n_particles_);
     ledger.reset(n_particles_);
     std::uint64_t step_counter = 0;
-    return setup_.simulator.run(c, setup_.on_phase(i), stream(i, i, kOn, StreamPurpose::process),
+    return setup_.simulator_for(module).run(c, setup_.on_phase(i, module), stream(i, i, kOn, StreamPurpose::process),
                                 stream(i, i, kOn, StreamPurpose::measurement), step_counter, active, ledger,
                                 &timeouts);
   }
@@ -241,8 +264,8 @@ class DiagonalBuilder {
     return k;
   }
 
-  // B~_j: the estimate is the nominal chain's, the true state is estimate + N(0, Q_j).
-  BeliefParticles initial_belief(int j) const {
+  // B~_j^m: the estimate is module m's nominal chain's, the true state is estimate + N(0, Q_j^m).
+  BeliefParticles initial_belief(int j, int module) const {
     const std::size_t N = n_particles_;
     const int dim = setup_.dynamics.dim();
     BeliefParticles b;
@@ -258,7 +281,7 @@ class DiagonalBuilder {
       b.nominal = setup_.chain.initial;
       return b;
     }
-    const NominalLaw& law = setup_.chain.law(j);
+    const NominalLaw& law = setup_.chain_for(module).law(j);
     b.P = law.q;
     if (per_particle_covariance(sc_)) b.set_per_particle_covariance(b.P);
     b.nominal = law.belief_mean;
@@ -291,11 +314,14 @@ class DiagonalBuilder {
     return steps;
   }
 
+  // `module`: the module an on or sbo switches on (its boot and on-power are the bracket).
   Choice make_choice(Action a, StateId to, std::uint64_t k, StateId rest, const ParticleLedger* ledger,
-                     const TriangularMdp& mdp, std::uint64_t choice_max_steps = 0) const {
+                     const TriangularMdp& mdp, std::uint64_t choice_max_steps = 0, int module = 0) const {
     const std::uint64_t N = n_particles_;
+    const LocalizationModule& lm = sc_.module(module);
     Choice c;
     c.action = a;
+    c.module = a == Action::on || a == Action::sbo ? module : 0;
     auto add = [&](StateId s, std::uint64_t count) {
       if (count > 0)
         c.transitions.push_back(Transition{s, count, static_cast<double>(count) / static_cast<double>(N)});
@@ -310,7 +336,7 @@ class DiagonalBuilder {
     (void)mdp;
     if (ledger) {
       const double dt = sc_.dt_s;
-      const double boot_w = sc_.localization_module.boot_energy_j / sc_.localization_module.boot_time_s;
+      const double boot_w = lm.boot_energy_j / lm.boot_time_s;
       std::uint64_t total = 0, boot = 0, on = 0;
       for (std::size_t p = 0; p < N; ++p) {
         total += ledger->steps_total[p];
@@ -320,12 +346,12 @@ class DiagonalBuilder {
       const double inv_n = 1.0 / static_cast<double>(N);
       c.duration_s = dt * static_cast<double>(total) * inv_n;
       c.energy_loc_j = dt * (boot_w * static_cast<double>(boot) +
-                             sc_.localization_module.on_power_w * static_cast<double>(on)) * inv_n;
+                             lm.on_power_w * static_cast<double>(on)) * inv_n;
       c.energy_j = sc_.base_power_w * c.duration_s + c.energy_loc_j;
-      c.spread = reward_spread(*ledger, to < rest, to == rest);
+      c.spread = reward_spread(*ledger, to < rest, to == rest, lm);
       const double most_s = dt * static_cast<double>(choice_max_steps);
       // Under `off` the module draws nothing; otherwise at most its higher power throughout.
-      const double loc_w = a == Action::off ? 0.0 : std::max(boot_w, sc_.localization_module.on_power_w);
+      const double loc_w = a == Action::off ? 0.0 : std::max(boot_w, lm.on_power_w);
       c.spread->range = {most_s * (sc_.base_power_w + loc_w), most_s * loc_w, most_s};
     }
     return c;
@@ -334,11 +360,12 @@ class DiagonalBuilder {
   // Per outcome (collided or not), the mean of each reward over its particles, and the spread
   // around those means: what the error bars of a prediction need (docs/uncertainty.md).
   // `one_outcome`: every particle went to the same state (a pruned off choice: all to coll).
-  RewardSpread reward_spread(const ParticleLedger& ledger, bool survivors_first, bool one_outcome) const {
+  RewardSpread reward_spread(const ParticleLedger& ledger, bool survivors_first, bool one_outcome,
+                             const LocalizationModule& lm) const {
     const std::size_t N = n_particles_;
     const double dt = sc_.dt_s;
-    const double boot_w = sc_.localization_module.boot_energy_j / sc_.localization_module.boot_time_s;
-    const double on_w = sc_.localization_module.on_power_w;
+    const double boot_w = lm.boot_energy_j / lm.boot_time_s;
+    const double on_w = lm.on_power_w;
     auto rewards = [&](std::size_t p) {
       const double duration = dt * static_cast<double>(ledger.steps_total[p]);
       const double loc = dt * (boot_w * static_cast<double>(ledger.steps_boot[p]) +
@@ -372,20 +399,25 @@ class DiagonalBuilder {
     return spread;
   }
 
-  void add_unreachable_choices(TriangularMdp& mdp, int i, int j) const {
-    MdpState& st = mdp.state(mdp.decision_state(i, j));
+  // The choices of s_i^{j,m} in the order build() offers them, all to coll at cost 0.
+  void add_unreachable_choices(TriangularMdp& mdp, int i, int j, int m) const {
+    MdpState& st = mdp.state(mdp.decision_state(i, j, m));
     const std::uint64_t N = n_particles_;
-    auto to_coll = [&](Action a) {
-      st.choices.push_back(Choice{a, {Transition{mdp.coll(), N, 1.0}}});
+    auto to_coll = [&](Action a, int module) {
+      Choice c{a, {Transition{mdp.coll(), N, 1.0}}};
+      c.module = module;
+      st.choices.push_back(std::move(c));
     };
-    const int n = sc_.waypoint_count();
+    const int n = sc_.waypoint_count(), modules = setup_.modules();
     if (i == n) {
-      to_coll(Action::end);
+      to_coll(Action::end, 0);
       return;
     }
-    if (i == j) to_coll(Action::on);
-    if (setup_.offers_sbo(i, j)) to_coll(Action::sbo);
-    to_coll(Action::off);
+    if (i == j)
+      for (int k = i == 0 ? 0 : m; k < (i == 0 ? modules : m + 1); ++k) to_coll(Action::on, k);
+    for (int k = 0; k < modules; ++k)
+      if (setup_.offers_sbo(i, j, k)) to_coll(Action::sbo, k);
+    to_coll(Action::off, 0);
   }
 
   void publish_chain(int ready) {
@@ -405,9 +437,10 @@ class DiagonalBuilder {
   const SimulationSetup& setup_;
   std::uint64_t n_particles_;
   std::uint64_t seed_;
-  std::vector<BeliefParticles> chain_;  // B~_j from the on-chain (belief: on-chain only)
-  std::vector<ParticleLedger> chain_on_;  // chain_on_[i]: the on-law from B~_i to B~_{i+1},
-                                          // what diagonal i's `on` choice accrued
+  // chain_[m][j]: B~_j^m from module m's on-chain (belief: on-chain only); chain_on_[m][i]: the
+  // on-law from B~_i^m to B~_{i+1}^m, what the on:m choice of s_i^{i,m} accrued.
+  std::vector<std::vector<BeliefParticles>> chain_;
+  std::vector<std::vector<ParticleLedger>> chain_on_;
   mutable std::mutex chain_mutex_;
   mutable std::condition_variable chain_cv_;
   int chain_ready_ = 0;  // B~_0 .. B~_{chain_ready_-1} are built
@@ -423,11 +456,13 @@ std::vector<MemoryPart> build_memory_parts(const Scenario& sc, std::uint64_t par
   const int n = sc.waypoint_count();
   const std::size_t belief = BeliefParticles::bytes_for(sc.state_dim(), 1, per_particle_covariance(sc));
   const std::size_t per_particle = 3 * belief + 4 * 3 + 1 + 4;
-  const std::size_t states = static_cast<std::size_t>(n + 1) * static_cast<std::size_t>(n + 2) / 2 + 3;
-  // The on-chain keeps B~_0 .. B~_n and the ledgers of the n on-laws between them for the whole build.
+  const auto nn = static_cast<std::size_t>(n), modules = static_cast<std::size_t>(sc.module_count());
+  const std::size_t states = (nn + 1) + modules * nn * (nn + 1) / 2 + 3;
+  // The on-chain keeps B~_0 .. B~_n and the ledgers of the n on-laws between them for the whole
+  // build, per module.
   const std::size_t ledger = 4 * 4 + 1;
   const std::size_t chain =
-      sc.belief == BeliefModel::on_chain ? static_cast<std::size_t>(n + 1) * belief + static_cast<std::size_t>(n) * ledger : 0;
+      sc.belief == BeliefModel::on_chain ? modules * ((nn + 1) * belief + nn * ledger) : 0;
   const std::string particle_source = particles_from_command_line ? "command line" : sc.source_path;
   const std::string particle_field = particles_from_command_line ? "--particles" : "abstraction.particles";
   const std::string N = std::to_string(particles), W = std::to_string(n);
@@ -510,7 +545,7 @@ TriangularMdp build_mdp(const Scenario& scenario, const BuildOptions& options, B
 
   const SimulationSetup setup(sc);
   const int n = sc.waypoint_count();
-  TriangularMdp mdp(n, N);
+  TriangularMdp mdp(n, N, sc.mdp_module_names());
   MdpProvenance& prov = mdp.provenance();
   prov.scenario_name = sc.name;
   prov.scenario_hash = sc.source_hash;
@@ -519,9 +554,11 @@ TriangularMdp build_mdp(const Scenario& scenario, const BuildOptions& options, B
   for (const NominalLaw& law : setup.chain.laws) prov.law_duration_s.push_back(law.delta_steps * sc.dt_s);
 
   DiagonalBuilder builder(sc, setup, N, seed);
+  // Diagonal t: (j, m) = (0, 0) for t = 0, else (1 + (t-1) / K, (t-1) % K); with one module t = j.
+  const int modules = sc.module_count(), diagonals = 1 + n * modules;
   std::atomic<int> next{0};
   std::atomic<std::uint64_t> particle_steps{0}, timeouts{0};
-  const std::size_t decision_states = static_cast<std::size_t>(n + 1) * static_cast<std::size_t>(n + 2) / 2;
+  const std::size_t decision_states = mdp.state_count() - 3;
   Progress::set_enabled(options.show_progress);
   Progress progress("abstraction: states built", decision_states, "states");
   std::mutex error_mutex;
@@ -531,18 +568,20 @@ TriangularMdp build_mdp(const Scenario& scenario, const BuildOptions& options, B
     try {
       // The first worker builds the on-chain, then takes columns like the others.
       if (builds_chain) builder.build_chain(particle_steps, timeouts);
-      for (int j; (j = next.fetch_add(1)) <= n;) builder.build(j, mdp, particle_steps, timeouts, &progress);
+      for (int t; (t = next.fetch_add(1)) < diagonals;)
+        builder.build(t == 0 ? 0 : 1 + (t - 1) / modules, t == 0 ? 0 : (t - 1) % modules, mdp, particle_steps,
+                      timeouts, &progress);
     } catch (...) {
       std::lock_guard<std::mutex> lock(error_mutex);
       if (!error) error = std::current_exception();
-      next = n + 1;
+      next = diagonals;
       if (on_chain) builder.abandon_chain();
     }
   };
   run_worker_threads(
       threads, [&](unsigned t) { worker(t == 0 && on_chain); },
       [&] {
-        next = n + 1;
+        next = diagonals;
         if (on_chain) builder.abandon_chain();
       });
   if (error) std::rethrow_exception(error);

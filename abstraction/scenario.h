@@ -77,7 +77,12 @@ struct ControllerParams {
   double reach_radius_m = 0.1;  // Delta t_i: nominal enters this disc around x~_i
 };
 
+// One localization module (docs/semantics.md "Several localization modules"): the sensors it
+// switches on, fused into one measurement, and what booting and running it costs.
 struct LocalizationModule {
+  std::string name = "localization";  // an identifier; actions name it when there are several
+  std::vector<std::string> sensor_names = {"localization"};  // keys of `sensors:` it switches on
+  Sensor sensor;              // those sensors fused into one measurement
   double boot_time_s = 5.0;   // T_boot
   double boot_energy_j = 40.0;  // E_boot (spent at E_boot / T_boot while booting)
   double on_power_w = 8.0;    // P_on
@@ -90,14 +95,14 @@ struct Scenario {
   RobotModel model = RobotModel::unicycle;
   double dt_s = 0.0125;
   double sigma_w = 0.01;     // process noise: each step adds sigma_w sqrt(dt) xi
-  Sensor odometry;
-  Sensor localization;
+  Sensor odometry;  // measures while no localization module is on
   ControllerParams controller;
   RoverLimits rover;
   Workspace workspace;
   std::vector<double> initial_state;  // full state: unicycle/rover (x1, x2, v, theta), linear2d (x1, x2)
   std::vector<Point2> waypoints;      // x~_1 .. x~_n
-  LocalizationModule localization_module;
+  // `localization_module` (one) or `localization_modules` (a list): never empty.
+  std::vector<LocalizationModule> modules;
   double base_power_w = 42.0;  // drawn all the time; localization adds its bracket on top
   std::uint64_t particles = 10000;
   std::uint64_t seed = 1;
@@ -108,6 +113,10 @@ struct Scenario {
 
   int state_dim() const { return model == RobotModel::linear2d ? 2 : 4; }
   int waypoint_count() const { return static_cast<int>(waypoints.size()); }
+  int module_count() const { return static_cast<int>(modules.size()); }
+  const LocalizationModule& module(int m) const { return modules.at(static_cast<std::size_t>(m)); }
+  // The names the MDP carries: empty for one module (whose actions keep the paper's names).
+  std::vector<std::string> mdp_module_names() const;
 };
 
 }  // namespace tradeoff

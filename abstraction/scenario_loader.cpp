@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -12,10 +13,18 @@
 #include "abstraction/collision_map.h"
 #include "abstraction/geometry.h"
 #include "abstraction/simulation_setup.h"
+#include "abstraction/triangular_mdp.h"
 #include "common/input_error.h"
 #include "common/one_line_text.h"
 
 namespace tradeoff {
+
+std::vector<std::string> Scenario::mdp_module_names() const {
+  std::vector<std::string> names;
+  if (modules.size() >= 2)
+    for (const LocalizationModule& m : modules) names.push_back(m.name);
+  return names;
+}
 
 const char* robot_model_name(RobotModel m) {
   switch (m) {
@@ -181,6 +190,46 @@ class Loader {
     return poly;
   }
 
+  // boot_time_s, boot_energy_j and on_power_w of a module at `path`, all required.
+  void module_costs(const YAML::Node& node, const std::string& path, LocalizationModule& mod) const {
+    if (!node.IsMap()) fail(node, path, "expected a mapping (key: value lines)");
+    if (path == "localization_module") check_keys(node, path, {"boot_time_s", "boot_energy_j", "on_power_w"});
+    mod.boot_time_s = positive(required(node, path, "boot_time_s"), path + ".boot_time_s");
+    mod.boot_energy_j = non_negative_or(node, path, "boot_energy_j", 0.0);
+    if (!node["boot_energy_j"].IsDefined()) fail(node, path + ".boot_energy_j", "missing (required)");
+    mod.on_power_w = non_negative_or(node, path, "on_power_w", 0.0);
+    if (!node["on_power_w"].IsDefined()) fail(node, path + ".on_power_w", "missing (required)");
+    // Bounds that keep every cost far below the MDP's reward limit (10^12).
+    if (mod.on_power_w > 1e5) fail(node["on_power_w"], path + ".on_power_w", "expected at most 10^5 W");
+    if (mod.boot_energy_j > 1e8) fail(node["boot_energy_j"], path + ".boot_energy_j", "expected at most 10^8 J");
+  }
+
+  // The sensors of one module as one measurement: they measure at the same steps, and two
+  // independent measurements of a component with sigma a and b are one of sigma
+  // (a^-2 + b^-2)^-1/2 for the Kalman filter (the information adds up).
+  Sensor fused_sensor(const std::vector<Sensor>& parts, const YAML::Node& node, const std::string& field,
+                      const std::vector<std::string>& names) const {
+    Sensor fused = parts.front();
+    if (parts.size() == 1) return fused;
+    double information = 0.0;
+    for (std::size_t k = 0; k < parts.size(); ++k) {
+      if (parts[k].rate_hz != parts[0].rate_hz)
+        fail(node, field,
+             "the sensors of one module must measure at the same rate; " + names[0] + " has " +
+                 fmt_number(parts[0].rate_hz) + " Hz and " + names[k] + " " + fmt_number(parts[k].rate_hz) +
+                 " Hz (expected one rate_hz, or separate modules)");
+      information += 1.0 / (parts[k].sigma * parts[k].sigma);
+    }
+    fused.sigma = 1.0 / std::sqrt(information);
+    return fused;
+  }
+
+  static std::string fmt_number(double v) {
+    std::ostringstream out;
+    out << v;
+    return out.str();
+  }
+
   Sensor sensor(const YAML::Node& v, const std::string& path) const {
     check_keys(v, path, {"sigma", "rate_hz"});
     return Sensor{positive(required(v, path, "sigma"), path + ".sigma"),
@@ -196,7 +245,7 @@ class Loader {
 Scenario Loader::load(const YAML::Node& root) const {
   if (!root.IsMap()) fail(root, "", "expected a scenario: a YAML mapping at the top level");
   check_keys(root, "", {"name", "model", "dt_s", "process_noise", "sensors", "controller", "rover",
-                        "workspace", "trajectory", "localization_module", "power", "abstraction",
+                        "workspace", "trajectory", "localization_module", "localization_modules", "power", "abstraction",
                         "objectives"});
   Scenario sc;
   sc.name = root["name"].IsDefined() ? name(root["name"], "name")
@@ -216,14 +265,28 @@ Scenario Loader::load(const YAML::Node& root) const {
   check_keys(pn, "process_noise", {"sigma_w"});
   sc.sigma_w = positive(required(pn, "process_noise", "sigma_w"), "process_noise.sigma_w");
 
+  // One module (`localization_module`) uses the sensor `localization`; a list of modules
+  // (`localization_modules`) names its sensors, which may then be called anything.
   const YAML::Node sensors = required(root, "", "sensors");
-  check_keys(sensors, "sensors", {"odometry", "localization"});
-  sc.odometry = sensor(required(sensors, "sensors", "odometry"), "sensors.odometry");
-  sc.localization = sensor(required(sensors, "sensors", "localization"), "sensors.localization");
-  for (const auto& [s, key] : {std::pair{sc.odometry, "odometry"}, std::pair{sc.localization, "localization"}}) {
+  const bool module_list = root["localization_modules"].IsDefined();
+  if (!module_list) check_keys(sensors, "sensors", {"odometry", "localization"});
+  if (!sensors.IsMap()) fail(sensors, "sensors", "expected a mapping of named sensors (odometry: ..., ...)");
+  std::vector<std::pair<std::string, Sensor>> named_sensors;
+  std::vector<YAML::Node> sensor_nodes;
+  for (const auto& kv : sensors) {
+    const std::string key = kv.first.as<std::string>();
+    if (!is_module_name(key))
+      fail(kv.first, "sensors." + key, "expected a sensor name: a letter, then letters, digits or _");
+    named_sensors.emplace_back(key, sensor(kv.second, "sensors." + key));
+    sensor_nodes.push_back(kv.first);
+  }
+  required(sensors, "sensors", "odometry");
+  if (!module_list) required(sensors, "sensors", "localization");
+  for (const auto& [key, s] : named_sensors) {
+    if (key == "odometry") sc.odometry = s;
     if (!(sc.dt_s < 1.0 / s.rate_hz))
-      fail(dt, "dt_s", "expected an integration step smaller than the " + std::string(key) +
-                           " sensor period (1/" + std::to_string(s.rate_hz) + " s)");
+      fail(dt, "dt_s", "expected an integration step smaller than the " + key + " sensor period (1/" +
+                           std::to_string(s.rate_hz) + " s)");
   }
 
   if (const YAML::Node c = root["controller"]; c.IsDefined()) {
@@ -307,13 +370,76 @@ Scenario Loader::load(const YAML::Node& root) const {
   for (std::size_t k = 0; k < wps.size(); ++k)
     sc.waypoints.push_back(point(wps[k], "trajectory.waypoints[" + std::to_string(k) + "]"));
 
-  const YAML::Node lm = required(root, "", "localization_module");
-  check_keys(lm, "localization_module", {"boot_time_s", "boot_energy_j", "on_power_w"});
-  sc.localization_module.boot_time_s = positive(required(lm, "localization_module", "boot_time_s"), "localization_module.boot_time_s");
-  sc.localization_module.boot_energy_j = non_negative_or(lm, "localization_module", "boot_energy_j", 0.0);
-  if (!lm["boot_energy_j"].IsDefined()) fail(lm, "localization_module.boot_energy_j", "missing (required)");
-  sc.localization_module.on_power_w = non_negative_or(lm, "localization_module", "on_power_w", 0.0);
-  if (!lm["on_power_w"].IsDefined()) fail(lm, "localization_module.on_power_w", "missing (required)");
+  if (module_list) {
+    if (root["localization_module"].IsDefined())
+      fail(root["localization_module"], "localization_module",
+           "given together with localization_modules; expected one of them (one module, or a list of modules)");
+    const YAML::Node list = root["localization_modules"];
+    if (!list.IsSequence() || list.size() == 0 || list.size() > kMaxModules)
+      fail(list, "localization_modules",
+           "expected a list of 1 to " + std::to_string(kMaxModules) + " modules (- name: ..., sensors: [...], ...)");
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      const std::string path = "localization_modules[" + std::to_string(k) + "]";
+      const YAML::Node node = list[k];
+      check_keys(node, path, {"name", "sensors", "boot_time_s", "boot_energy_j", "on_power_w"});
+      LocalizationModule mod;
+      const YAML::Node name_node = required(node, path, "name");
+      mod.name = string(name_node, path + ".name");
+      if (!is_module_name(mod.name))
+        fail(name_node, path + ".name",
+             "expected a module name: a letter, then letters, digits or _ (actions are called on:NAME); got '" +
+                 one_line_text(mod.name) + "'");
+      for (const LocalizationModule& other : sc.modules)
+        if (other.name == mod.name) fail(name_node, path + ".name", "the module name '" + mod.name + "' is used twice");
+      mod.sensor_names.clear();
+      const YAML::Node used = required(node, path, "sensors");
+      if (!used.IsSequence() || used.size() == 0)
+        fail(used, path + ".sensors", "expected a non-empty list of sensor names (keys of sensors:)");
+      std::vector<Sensor> parts;
+      for (std::size_t u = 0; u < used.size(); ++u) {
+        const std::string field = path + ".sensors[" + std::to_string(u) + "]";
+        const std::string sensor_name = string(used[u], field);
+        auto it = std::find_if(named_sensors.begin(), named_sensors.end(),
+                               [&](const auto& ns) { return ns.first == sensor_name; });
+        if (it == named_sensors.end()) {
+          std::string names;
+          for (const auto& ns : named_sensors) names += (names.empty() ? "" : ", ") + ns.first;
+          fail(used[u], field, "no sensor '" + one_line_text(sensor_name) + "'; expected one of: " + names);
+        }
+        if (std::find(mod.sensor_names.begin(), mod.sensor_names.end(), sensor_name) != mod.sensor_names.end())
+          fail(used[u], field, "the sensor '" + sensor_name + "' is listed twice");
+        mod.sensor_names.push_back(sensor_name);
+        parts.push_back(it->second);
+      }
+      mod.sensor = fused_sensor(parts, used, path + ".sensors", mod.sensor_names);
+      module_costs(node, path, mod);
+      sc.modules.push_back(std::move(mod));
+    }
+    // A sensor no module switches on (other than the odometry) is a mistake nobody would notice.
+    for (std::size_t k = 0; k < named_sensors.size(); ++k) {
+      const std::string& key = named_sensors[k].first;
+      if (key == "odometry") continue;
+      bool used = false;
+      for (const LocalizationModule& mod : sc.modules)
+        used = used || std::find(mod.sensor_names.begin(), mod.sensor_names.end(), key) != mod.sensor_names.end();
+      if (!used)
+        fail(sensor_nodes[k], "sensors." + key,
+             "is used by no module; expected it in some localization_modules[k].sensors, or removed");
+    }
+  } else {
+    const YAML::Node lm = required(root, "", "localization_module");
+    if (lm.IsSequence())
+      fail(lm, "localization_module",
+           "expected a mapping (one module); several modules are a list under localization_modules");
+    LocalizationModule mod;
+    mod.sensor = named_sensors[static_cast<std::size_t>(
+                                   std::find_if(named_sensors.begin(), named_sensors.end(),
+                                                [](const auto& ns) { return ns.first == "localization"; }) -
+                                   named_sensors.begin())]
+                     .second;
+    module_costs(lm, "localization_module", mod);
+    sc.modules.push_back(std::move(mod));
+  }
 
   const YAML::Node pw = required(root, "", "power");
   check_keys(pw, "power", {"base_w"});
@@ -322,15 +448,16 @@ Scenario Loader::load(const YAML::Node& root) const {
   // Bounds that keep every cost far below the MDP's reward limit (10^12) and every law's step
   // count an int: a robot, not a power plant; a law of at most 10^6 integration steps.
   if (sc.base_power_w > 1e5) fail(pw["base_w"], "power.base_w", "expected at most 10^5 W");
-  if (sc.localization_module.on_power_w > 1e5)
-    fail(lm["on_power_w"], "localization_module.on_power_w", "expected at most 10^5 W");
-  if (sc.localization_module.boot_energy_j > 1e8)
-    fail(lm["boot_energy_j"], "localization_module.boot_energy_j", "expected at most 10^8 J");
-  for (const auto& [seconds, key] : {std::pair{sc.controller.timeout_s, "controller.timeout_s"},
-                                     std::pair{sc.localization_module.boot_time_s, "localization_module.boot_time_s"}})
-    if (seconds / sc.dt_s > 1e6)
-      fail(std::string(key) == "controller.timeout_s" ? root["controller"]["timeout_s"] : lm["boot_time_s"], key,
-           "expected at most 10^6 integration steps (" + std::string(key) + " / dt_s)");
+  if (sc.controller.timeout_s / sc.dt_s > 1e6)
+    fail(root["controller"]["timeout_s"], "controller.timeout_s",
+         "expected at most 10^6 integration steps (controller.timeout_s / dt_s)");
+  for (std::size_t k = 0; k < sc.modules.size(); ++k) {
+    const std::string path = module_list ? "localization_modules[" + std::to_string(k) + "]" : "localization_module";
+    const YAML::Node node = module_list ? root["localization_modules"][k] : root["localization_module"];
+    if (sc.modules[k].boot_time_s / sc.dt_s > 1e6)
+      fail(node["boot_time_s"], path + ".boot_time_s",
+           "expected at most 10^6 integration steps (" + path + ".boot_time_s / dt_s)");
+  }
 
   if (const YAML::Node ab = root["abstraction"]; ab.IsDefined()) {
     check_keys(ab, "abstraction", {"particles", "seed", "covariance", "belief", "window", "window_epsilon"});

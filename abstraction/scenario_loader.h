@@ -17,6 +17,8 @@ namespace tradeoff {
 // linear in the vertex count, the self-intersection check quadratic in a polygon's).
 inline constexpr std::size_t kMaxScenarioBytes = 1 << 20;
 inline constexpr std::size_t kMaxPolygonVertices = 1000;
+// The most localization modules a scenario may list (each adds a copy of the triangle).
+inline constexpr std::size_t kMaxModules = 8;
 inline constexpr std::size_t kMaxWorkspaceVertices = 2000;
 
 // Refuses a path that is not a regular file (a directory, /dev/zero, a pipe) or is larger than

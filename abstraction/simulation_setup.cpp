@@ -14,43 +14,75 @@ double robot_radius_m(const Scenario& sc) {
   return 0.5 * std::hypot(sc.rover.footprint_length_m, sc.rover.footprint_width_m);
 }
 
+namespace {
+
+SensorTiming module_timing(const Scenario& sc, const LocalizationModule& m) {
+  return SensorTiming{sc.odometry.sigma, m.sensor.sigma, period_steps(sc.odometry.rate_hz, sc.dt_s),
+                      period_steps(m.sensor.rate_hz, sc.dt_s)};
+}
+
+int timeout_steps(const Scenario& sc) { return static_cast<int>(std::lround(sc.controller.timeout_s / sc.dt_s)); }
+
+}  // namespace
+
 SimulationSetup::SimulationSetup(const Scenario& sc)
     : dynamics(sc),
       collision(sc.workspace, robot_radius_m(sc)),
-      sensors{sc.odometry.sigma, sc.localization.sigma, period_steps(sc.odometry.rate_hz, sc.dt_s),
-              period_steps(sc.localization.rate_hz, sc.dt_s)},
-      simulator(dynamics, collision, sensors, sc.controller.eps_mean_m, sc.controller.eps_var,
-                static_cast<int>(std::lround(sc.controller.timeout_s / sc.dt_s))),
+      sensors(module_timing(sc, sc.module(0))),
+      simulator(dynamics, collision, sensors, sc.controller.eps_mean_m, sc.controller.eps_var, timeout_steps(sc)),
       chain(compute_nominal_chain(sc, dynamics, sensors)),
-      boot_steps(static_cast<int>(std::lround(sc.localization_module.boot_time_s / sc.dt_s))),
-      waypoints(sc.waypoints) {}
+      boot_steps(static_cast<int>(std::lround(sc.module(0).boot_time_s / sc.dt_s))),
+      waypoints(sc.waypoints) {
+  module_boot_steps_.push_back(boot_steps);
+  for (int m = 1; m < sc.module_count(); ++m) {
+    module_sensors_.push_back(module_timing(sc, sc.module(m)));
+    module_boot_steps_.push_back(static_cast<int>(std::lround(sc.module(m).boot_time_s / sc.dt_s)));
+  }
+  // After the sensors vector is complete: each simulator keeps a copy of its timing.
+  for (const SensorTiming& t : module_sensors_) {
+    module_simulators_.push_back(std::make_unique<LawSimulator>(dynamics, collision, t, sc.controller.eps_mean_m,
+                                                                sc.controller.eps_var, timeout_steps(sc)));
+    module_chains_.push_back(compute_nominal_chain(sc, dynamics, t));
+  }
+}
 
-LawPhase SimulationSetup::law_phase(int law) const {
+const LawSimulator& SimulationSetup::simulator_for(int module) const {
+  return module == 0 ? simulator : *module_simulators_.at(static_cast<std::size_t>(module - 1));
+}
+
+const NominalChain& SimulationSetup::chain_for(int module) const {
+  return module == 0 ? chain : module_chains_.at(static_cast<std::size_t>(module - 1));
+}
+
+LawPhase SimulationSetup::law_phase(int law, int module) const {
   LawPhase ph;
   ph.law = law;
   const Point2 w = waypoints[static_cast<std::size_t>(law - 1)];
   ph.wx = w.x_m;
   ph.wy = w.y_m;
   ph.fixed_steps = chain.law(law).delta_steps;
-  ph.q_target = &chain.law(law).q;
+  ph.q_target = &chain_for(module).law(law).q;
   return ph;
 }
 
-LawPhase SimulationSetup::on_phase(int i) const {
-  LawPhase ph = law_phase(i + 1);
+LawPhase SimulationSetup::on_phase(int i, int module) const {
+  LawPhase ph = law_phase(i + 1, module);
   ph.on_after_steps = 0;
   return ph;
 }
 
-bool SimulationSetup::offers_sbo(int i, int j) const { return i > j && chain.sbo_target(i, boot_steps) > 0; }
+bool SimulationSetup::offers_sbo(int i, int j, int module) const {
+  return i > j && chain.sbo_target(i, boot_steps_for(module)) > 0;
+}
 
-std::vector<LawPhase> SimulationSetup::sbo_phases(int i) const {
-  const int m = chain.sbo_target(i, boot_steps);
+std::vector<LawPhase> SimulationSetup::sbo_phases(int i, int module) const {
+  const int boot = boot_steps_for(module);
+  const int m = chain.sbo_target(i, boot);
   if (m <= i) throw std::logic_error("sbo_phases: the boot outlasts the last law");
   std::vector<LawPhase> phases;
-  int boot_left = boot_steps;
+  int boot_left = boot;
   for (int k = i + 1; k <= m; ++k) {
-    LawPhase ph = law_phase(k);
+    LawPhase ph = law_phase(k, module);
     ph.booting = true;
     if (k < m)
       boot_left -= ph.fixed_steps;

@@ -103,8 +103,9 @@ struct Problem {
   InputError error;
 };
 
-// Sets `s` in `root`, creating the mappings on its path. Returns false if the path runs into
-// something that is not a mapping.
+// Sets `s` in `root`, creating the mappings on its path. In a list of named entries (the
+// `localization_modules`) a part of the path names an entry: localization_modules.lidar.on_power_w.
+// Returns false if the path runs into something that is neither.
 bool apply(YAML::Node& root, const FieldSetting& s, std::string& why) {
   std::vector<std::string> parts;
   std::stringstream ss(s.path);
@@ -113,8 +114,29 @@ bool apply(YAML::Node& root, const FieldSetting& s, std::string& why) {
   n.reset(root);
   std::string walked;
   for (std::size_t k = 0; k + 1 < parts.size(); ++k) {
+    if (n.IsSequence()) {
+      YAML::Node entry;
+      std::string names;
+      for (const YAML::Node& e : n) {
+        const YAML::Node name = e.IsMap() ? e["name"] : YAML::Node();
+        if (!name.IsDefined() || !name.IsScalar()) continue;
+        names += (names.empty() ? "" : ", ") + name.Scalar();
+        if (name.Scalar() == parts[k]) entry.reset(e);
+      }
+      if (!entry.IsDefined()) {
+        why = walked + " has no entry named " + parts[k] + (names.empty() ? "" : " (it has " + names + ")");
+        return false;
+      }
+      walked += "." + parts[k];
+      n.reset(entry);
+      continue;
+    }
     walked += (walked.empty() ? "" : ".") + parts[k];
     YAML::Node next = n[parts[k]];
+    if (next.IsDefined() && next.IsSequence()) {
+      n.reset(next);
+      continue;
+    }
     if (next.IsDefined() && !next.IsNull() && !next.IsMap()) {
       why = walked + " is not a mapping in the base scenario, so it has no field " + parts[k + 1];
       return false;
@@ -124,6 +146,10 @@ bool apply(YAML::Node& root, const FieldSetting& s, std::string& why) {
       next = n[parts[k]];
     }
     n.reset(next);
+  }
+  if (n.IsSequence()) {
+    why = walked + " is a list; name one of its entries and the field, e.g. " + walked + ".NAME." + parts.back();
+    return false;
   }
   try {
     n[parts.back()] = YAML::Load(s.value_yaml);

@@ -100,7 +100,7 @@ const char* localization_status_name(LocalizationStatus s) {
 double RobotOutcome::duration_s(const Scenario& sc) const { return sc.dt_s * static_cast<double>(steps_total); }
 
 double RobotOutcome::energy_loc_j(const Scenario& sc) const {
-  const LocalizationModule& m = sc.localization_module;
+  const LocalizationModule& m = sc.module(0);
   return sc.dt_s * (m.boot_energy_j / m.boot_time_s * static_cast<double>(steps_boot) +
                     m.on_power_w * static_cast<double>(steps_on));
 }

@@ -27,3 +27,4 @@ add_test(NAME kernel_objects_share_no_code_detects_shared_code
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kernel_objects_share_no_code.sh $<TARGET_FILE:tradeoff_abstraction>)
 set_tests_properties(kernel_objects_share_no_code_detects_shared_code PROPERTIES WILL_FAIL TRUE)
 endif()
+tradeoff_test(localization_modules_test localization_modules_test.cpp tradeoff_abstraction tradeoff_solver)

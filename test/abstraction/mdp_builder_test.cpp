@@ -203,7 +203,7 @@ TEST(MdpBuilder, ZeroNoiseGivesCertainOutcomes) {
   Scenario sc = load_scenario_text(scenario_yaml({{"abstraction", "{particles: 50, seed: 1}"}}), "fixture.yaml");
   sc.sigma_w = 0.0;
   sc.odometry.sigma = 0.0;
-  sc.localization.sigma = 0.0;
+  sc.modules[0].sensor.sigma = 0.0;
   const TriangularMdp mdp = build_mdp(sc, quiet());
   const SimulationSetup setup(sc);
   const int n = mdp.waypoints();
@@ -231,7 +231,7 @@ TEST(MdpBuilder, ZeroNoiseOnChainIsTheNominalChain) {
         scenario_yaml({{"abstraction", "{particles: 20, seed: 1, belief: " + belief + "}"}}), "fixture.yaml");
     sc.sigma_w = 0.0;
     sc.odometry.sigma = 0.0;
-    sc.localization.sigma = 0.0;
+    sc.modules[0].sensor.sigma = 0.0;
     return build_mdp(sc, quiet());
   };
   const TriangularMdp nominal = build("nominal"), chain = build("on-chain");
@@ -324,7 +324,7 @@ TEST(MdpBuilder, ZeroNoiseThroughAWallCollidesSurelyAndLaterStatesAreUnreachable
       "wall.yaml");
   sc.sigma_w = 0.0;
   sc.odometry.sigma = 0.0;
-  sc.localization.sigma = 0.0;
+  sc.modules[0].sensor.sigma = 0.0;
   const TriangularMdp mdp = build_mdp(sc, quiet());
   const Choice* off = find_choice(mdp.state(mdp.decision_state(1, 0)), Action::off);
   ASSERT_NE(off, nullptr);
@@ -374,7 +374,7 @@ TEST(MdpBuilder, ACollidingStepIsCountedInDurationAndEnergy) {
   Scenario sc = load_scenario_text(wall_ahead_yaml(), "wall-ahead.yaml");
   sc.sigma_w = 0.0;
   sc.odometry.sigma = 0.0;
-  sc.localization.sigma = 0.0;
+  sc.modules[0].sensor.sigma = 0.0;
   const TriangularMdp mdp = build_mdp(sc, quiet());
   const MdpState& start = mdp.state(mdp.decision_state(0, 0));
   const Choice* on = find_choice(start, Action::on);

@@ -17,7 +17,7 @@ TEST(ScenarioLoader, ReadsTheFixture) {
   EXPECT_EQ(sc.name, "fixture");
   EXPECT_EQ(sc.model, RobotModel::unicycle);
   EXPECT_EQ(sc.waypoint_count(), 3);
-  EXPECT_DOUBLE_EQ(sc.localization.sigma, 0.03);
+  EXPECT_DOUBLE_EQ(sc.modules[0].sensor.sigma, 0.03);
   EXPECT_EQ(sc.particles, 200u);
   EXPECT_EQ(sc.objectives.size(), 3u);
   EXPECT_EQ(sc.source_hash.size(), 16u);

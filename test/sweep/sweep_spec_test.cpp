@@ -58,12 +58,12 @@ TEST(SweepSpec, FactorialOfListRangeAndVariantsInFileOrderLastAxisFastest) {
     const std::uint64_t particles = i % 2 == 0 ? 100 : 200;
     EXPECT_EQ(d.parameters, (std::vector<std::string>{high ? "high" : "low", fmt::format("{}", boot), std::to_string(particles)}));
     EXPECT_DOUBLE_EQ(sc.base_power_w, high ? 50.0 : 30.0) << d.id;
-    EXPECT_DOUBLE_EQ(sc.localization_module.on_power_w, high ? 9.0 : 2.0) << d.id;
-    EXPECT_DOUBLE_EQ(sc.localization_module.boot_time_s, boot) << d.id;
+    EXPECT_DOUBLE_EQ(sc.modules[0].on_power_w, high ? 9.0 : 2.0) << d.id;
+    EXPECT_DOUBLE_EQ(sc.modules[0].boot_time_s, boot) << d.id;
     EXPECT_EQ(sc.particles, particles) << d.id;
     // What no axis sets stays the base's.
     const Scenario base = load_scenario(kTiny);
-    EXPECT_DOUBLE_EQ(sc.localization_module.boot_energy_j, base.localization_module.boot_energy_j);
+    EXPECT_DOUBLE_EQ(sc.modules[0].boot_energy_j, base.modules[0].boot_energy_j);
     EXPECT_EQ(sc.waypoints.size(), base.waypoints.size());
     EXPECT_EQ(sc.seed, base.seed);
     keys.insert(d.key);
@@ -168,9 +168,9 @@ TEST(SweepSpec, TheShippedExampleIsThePapersHardwareQuestion) {
     const Scenario sc = scenario_of(d);
     EXPECT_EQ(sc.particles, 2000u);
     const bool ipc2 = d.parameters[0] == "IPC2";
-    EXPECT_DOUBLE_EQ(sc.localization.rate_hz, ipc2 ? 16.0 : 10.0);
+    EXPECT_DOUBLE_EQ(sc.modules[0].sensor.rate_hz, ipc2 ? 16.0 : 10.0);
     EXPECT_DOUBLE_EQ(sc.base_power_w, ipc2 ? 42.0 : 44.0);
-    seen.insert({sc.localization.rate_hz, sc.base_power_w, sc.localization_module.on_power_w, sc.localization_module.boot_time_s});
+    seen.insert({sc.modules[0].sensor.rate_hz, sc.base_power_w, sc.modules[0].on_power_w, sc.modules[0].boot_time_s});
   }
   EXPECT_EQ(seen.size(), 18u);
 }

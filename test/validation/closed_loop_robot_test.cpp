@@ -44,7 +44,7 @@ Scenario noiseless() {
   Scenario sc = load_scenario_text(scenario_yaml({{"abstraction", "{particles: 20, seed: 1}"}}), "fixture.yaml");
   sc.sigma_w = 0.0;
   sc.odometry.sigma = 0.0;
-  sc.localization.sigma = 0.0;
+  sc.modules[0].sensor.sigma = 0.0;
   return sc;
 }
 
@@ -110,7 +110,7 @@ TEST(ClosedLoopRobot, ACollidingStepIsCountedInDurationAndEnergy) {
   Scenario sc = load_scenario_text(wall_ahead_yaml(), "wall-ahead.yaml");
   sc.sigma_w = 0.0;
   sc.odometry.sigma = 0.0;
-  sc.localization.sigma = 0.0;
+  sc.modules[0].sensor.sigma = 0.0;
   const SimulationSetup setup(sc);
   const TriangularMdp mdp = build_mdp(sc, quiet_build());
   for (const bool on : {true, false}) {
@@ -361,7 +361,7 @@ TEST(MonteCarlo, MarksTheRecordedRunsThatCollidedAtTheirLastPoint) {
     Scenario sc = load_scenario_text(wall_ahead_yaml(), "wall-ahead.yaml");
     sc.sigma_w = 0.0;
     sc.odometry.sigma = 0.0;
-    sc.localization.sigma = 0.0;
+    sc.modules[0].sensor.sigma = 0.0;
     const SimulationSetup setup(sc);
     const TriangularMdp mdp = build_mdp(sc, quiet_build());
     const ValidationResult r = run_monte_carlo(sc, setup, reference(mdp, false), ObjectiveValues{}, mc);
