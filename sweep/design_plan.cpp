@@ -115,15 +115,19 @@ bool apply(YAML::Node& root, const FieldSetting& s, std::string& why) {
   std::string walked;
   for (std::size_t k = 0; k + 1 < parts.size(); ++k) {
     if (n.IsSequence()) {
-      YAML::Node entry;
+      YAML::Node entry;  // a default node is a defined null: `found` says whether it was set
+      bool found = false;
       std::string names;
       for (const YAML::Node& e : n) {
         const YAML::Node name = e.IsMap() ? e["name"] : YAML::Node();
         if (!name.IsDefined() || !name.IsScalar()) continue;
         names += (names.empty() ? "" : ", ") + name.Scalar();
-        if (name.Scalar() == parts[k]) entry.reset(e);
+        if (name.Scalar() == parts[k] && !found) {
+          entry.reset(e);
+          found = true;
+        }
       }
-      if (!entry.IsDefined()) {
+      if (!found) {
         why = walked + " has no entry named " + parts[k] + (names.empty() ? "" : " (it has " + names + ")");
         return false;
       }

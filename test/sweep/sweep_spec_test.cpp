@@ -236,6 +236,37 @@ TEST(SweepSpec, EveryKindOfProblemIsListedNotOnlyTheFirst) {
   EXPECT_NE(msg.find("design d4"), std::string::npos) << msg;
 }
 
+// A module of a list is named in the path: localization_modules.NAME.FIELD.
+TEST(SweepSpec, ModuleFieldsAreVariedByTheModulesName) {
+  std::ifstream in(kTiny);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t s0 = text.find("sensors:"), s1 = text.find("controller:");
+  text.replace(s0, s1 - s0,
+               "sensors:\n  odometry: {sigma: 0.2, rate_hz: 16}\n  gnss: {sigma: 0.3, rate_hz: 8}\n"
+               "  lidar: {sigma: 0.03, rate_hz: 16}\n");
+  const std::size_t m0 = text.find("localization_module:"), m1 = text.find('\n', m0);
+  text.replace(m0, m1 - m0,
+               "localization_modules:\n"
+               "  - {name: gnss, sensors: [gnss], boot_time_s: 2, boot_energy_j: 4, on_power_w: 1.5}\n"
+               "  - {name: lidar, sensors: [lidar], boot_time_s: 5, boot_energy_j: 40, on_power_w: 8}");
+  const std::string base = ::testing::TempDir() + "two_modules_base.yaml";
+  std::ofstream(base) << text;
+  const SweepPlan plan = plan_sweep(load_sweep_spec_text(
+      "base: " + base + "\naxes:\n  localization_modules.lidar.on_power_w: [4, 12]\n", "s.yaml", "."));
+  ASSERT_EQ(plan.designs.size(), 2u);
+  for (std::size_t d = 0; d < 2; ++d) {
+    const Scenario sc = scenario_of(plan.designs[d]);
+    ASSERT_EQ(sc.module_count(), 2);
+    EXPECT_DOUBLE_EQ(sc.module(1).on_power_w, d == 0 ? 4.0 : 12.0);
+    EXPECT_DOUBLE_EQ(sc.module(0).on_power_w, 1.5);  // the other module keeps its value
+  }
+  const InputError e =
+      error_of("base: " + base + "\naxes:\n  localization_modules.uwb.on_power_w: [4, 12]\n");
+  EXPECT_NE(std::string(e.what()).find("has no entry named uwb (it has gnss, lidar)"), std::string::npos) << e.what();
+  const InputError list = error_of("base: " + base + "\naxes:\n  localization_modules.on_power_w: [4]\n");
+  EXPECT_NE(std::string(list.what()).find("is a list; name one of its entries"), std::string::npos) << list.what();
+}
+
 TEST(SweepSpec, SweepFileThatIsNotAFileIsRefused) {
   EXPECT_THROW(load_sweep_spec("/nonexistent.yaml"), InputError);
   EXPECT_THROW(load_sweep_spec("/dev/zero"), InputError);
