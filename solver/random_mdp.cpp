@@ -235,4 +235,26 @@ TriangularMdp random_acyclic_mdp(const RandomAcyclicOptions& o) {
   return TriangularMdp::general(std::move(states), 0);
 }
 
+RandomTriangularOptions two_module_options(int waypoints, std::uint64_t seed, std::uint64_t particles) {
+  RandomTriangularOptions o;
+  o.waypoints = waypoints;
+  o.particles = particles;
+  o.seed = seed;
+  RandomModule gnss;
+  gnss.name = "gnss";
+  gnss.boot_time_s = 2.0;
+  gnss.boot_energy_j = 10.0;
+  gnss.on_power_w = 2.0;
+  gnss.risk_factor = 0.8;
+  gnss.on_time_factor = 0.6;
+  RandomModule lidar;
+  lidar.name = "lidar";
+  lidar.boot_time_s = 7.0;
+  lidar.boot_energy_j = 60.0;
+  lidar.on_power_w = 12.0;
+  lidar.risk_factor = 0.1;
+  o.modules = {gnss, lidar};
+  return o;
+}
+
 }  // namespace tradeoff

@@ -37,6 +37,10 @@ struct RandomTriangularOptions {
 };
 TriangularMdp random_triangular_mdp(const RandomTriangularOptions& options);
 
+// The two-module example the tests share: a cheap, coarse "gnss" (short boot, low power, cuts
+// the risk less) and an expensive, precise "lidar", `particles` particles a state.
+RandomTriangularOptions two_module_options(int waypoints, std::uint64_t seed, std::uint64_t particles = 40);
+
 struct RandomAcyclicOptions {
   int decision_states = 6;
   int max_choices = 2;       // each decision state gets 1..max_choices choices
