@@ -21,6 +21,7 @@ struct TrajectoryPoint {
   double time_s;
   double x_m, y_m;  // true position
   LocalizationStatus status;
+  std::uint8_t module = 0;  // the module on or booting (0 with one module, and while off)
 };
 
 struct RobotOutcome {
@@ -29,7 +30,10 @@ struct RobotOutcome {
   // Integer step counts, so energies are exact multiples of the per-step costs.
   std::uint64_t steps_total = 0, steps_boot = 0, steps_on = 0;
   std::uint32_t timeouts = 0;  // on-laws that ended at timeout_s instead of their trigger
-  int final_i = 0, final_j = 0;  // last decision state reached (before coll / end)
+  int final_i = 0, final_j = 0, final_m = 0;  // last decision state reached (before coll / end)
+  // With two or more modules, steps_boot and steps_on split by module (empty with one: all of
+  // them are module 0's), so that each is charged its own module's power.
+  std::vector<std::uint64_t> module_steps_boot, module_steps_on;
 
   double duration_s(const Scenario& sc) const;
   double energy_loc_j(const Scenario& sc) const;  // eq. (eloc): E_boot / T_boot booting, P_on on
@@ -64,9 +68,11 @@ RobotOutcome simulate_robot(const Scenario& sc, const SimulationSetup& setup, co
                             std::uint64_t seed, std::uint64_t run_index,
                             std::vector<TrajectoryPoint>* trace = nullptr, int decimation = 1);
 
-// The action pi(. | s_i^j) gives to the uniform u in (0, 1]: the first action (in
-// Schedule::kActions order) whose cumulative probability reaches u. Throws InputError if the
+// The choice pi(. | s_i^{j,m}) gives to the uniform u in (0, 1]: the first choice (in the
+// schedule's column order) whose cumulative probability reaches u. Throws InputError if the
 // distribution is all zero.
+ScheduleChoice draw_choice(const Schedule& schedule, int i, int j, int m, double u);
+// The same for a one-module schedule.
 Action draw_action(const Schedule& schedule, int i, int j, double u);
 
 }  // namespace tradeoff

@@ -100,9 +100,11 @@ std::vector<MemoryPart> validation_memory_parts(const Scenario& sc, const Simula
   const double runs = static_cast<double>(options.runs);
   const double per_run = static_cast<double>(sizeof(RobotOutcome) + 3 * sizeof(double));
   // The longest run: every law to its timeout (or its nominal duration), plus a boot.
-  double steps = setup.boot_steps;
+  int boot_steps = 0;
+  for (int m = 0; m < setup.modules(); ++m) boot_steps = std::max(boot_steps, setup.boot_steps_for(m));
+  double steps = boot_steps;
   const double timeout_steps = sc.controller.timeout_s / sc.dt_s;
-  for (const NominalLaw& law : setup.chain.laws) steps += std::max<double>(law.delta_steps, timeout_steps) + setup.boot_steps;
+  for (const NominalLaw& law : setup.chain.laws) steps += std::max<double>(law.delta_steps, timeout_steps) + boot_steps;
   const double decimation = trace_decimation(sc, setup, options);
   const std::uint64_t recorded_runs = std::min<std::uint64_t>(options.recorded_runs, options.runs);
   const double traces = static_cast<double>(recorded_runs) * (steps / decimation + 2.0) * sizeof(TrajectoryPoint);
