@@ -93,6 +93,25 @@ void build(benchmark::State& state, const std::string& scenario) {
   state.counters["build_s"] = stats.build_time_s;
 }
 
+// The MDP build of a several-module scenario against the same scenario with only module `keep`
+// (-1: all of them): what scheduling the modules jointly costs over scheduling one.
+void build_modules(benchmark::State& state, const std::string& scenario, int keep) {
+  if (!std::filesystem::exists(scenario_path(scenario))) {
+    state.SkipWithError("scenario not shipped");
+    return;
+  }
+  Scenario sc = load_scenario(scenario_path(scenario));
+  if (keep >= 0) sc.modules = {sc.module(keep)};
+  BuildOptions o;
+  o.particles = static_cast<std::uint64_t>(state.range(0));
+  o.threads = 2;
+  o.show_progress = false;
+  BuildStats stats;
+  for (auto _ : state) benchmark::DoNotOptimize(build_mdp(sc, o, &stats));
+  state.counters["particle_steps_per_s"] = stats.particle_steps_per_s();
+  state.counters["build_s"] = stats.build_time_s;
+}
+
 #define TRADEOFF_KERNEL_BENCH(isa)                                                                       \
   BENCHMARK_CAPTURE(kernel, unicycle_per_particle/isa, std::string("tiny"), true, std::string(#isa))        \
       ->Arg(10000)->Unit(benchmark::kMillisecond);                                                          \
@@ -129,6 +148,14 @@ TRADEOFF_BUILD_BENCH(unicycle_winding, "unicycle-winding");
 TRADEOFF_BUILD_BENCH(rover, "rover");
 TRADEOFF_BUILD_BENCH(hardware_ipc, "hardware-ipc");
 TRADEOFF_BUILD_BENCH(hardware_ipc2, "hardware-ipc2");
+// build_modules/delivery_rover/{both, module_0, module_1}: the two-module delivery rover and the
+// same scenario with each of its modules alone.
+BENCHMARK_CAPTURE(build_modules, delivery_rover/both, std::string("delivery-rover"), -1)
+    ->Arg(2000)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK_CAPTURE(build_modules, delivery_rover/module_0, std::string("delivery-rover"), 0)
+    ->Arg(2000)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK_CAPTURE(build_modules, delivery_rover/module_1, std::string("delivery-rover"), 1)
+    ->Arg(2000)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 
 }  // namespace
 }  // namespace tradeoff

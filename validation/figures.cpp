@@ -261,6 +261,13 @@ void write_run_figure_data(const Scenario& sc, const ParetoReport& report,
   }
 }
 
+// The modules' names for the workspace figure's key, separated by spaces (gnuplot's word()).
+std::string module_words(const Scenario& sc) {
+  std::string words;
+  for (const std::string& name : sc.mdp_module_names()) words += (words.empty() ? "" : " ") + name;
+  return words;
+}
+
 FigureSet make_run_figures(const Scenario& sc, const ParetoReport& report,
                            const std::vector<ValidationResult>& results, const std::string& out_dir,
                            const std::string& shown_out_dir) {
@@ -309,7 +316,9 @@ FigureSet make_run_figures(const Scenario& sc, const ParetoReport& report,
          "colltitle=" + gnuplot_quote(fmt::format("collision ({} of {} runs)", collided, r.trajectories.size())),
          "out=" + gnuplot_quote(base + ".@EXT@"),
          "title=" + gnuplot_quote(fmt::format("{}: {} closed-loop runs under {}", sc.name, r.trajectories.size(), r.name)),
-         fmt::format("xmin={}; xmax={}; ymin={}; ymax={}", w.x_min_m, w.x_max_m, w.y_min_m, w.y_max_m)},
+         fmt::format("xmin={}; xmax={}; ymin={}; ymax={}", w.x_min_m, w.x_max_m, w.y_min_m, w.y_max_m),
+         fmt::format("modules={}", std::max(1, sc.module_count())),
+         "modnames=" + gnuplot_quote(module_words(sc))},
         {base});
   }
   // pareto_front.gp draws the 3-D figure only for three objectives or more.

@@ -200,14 +200,27 @@ std::string validation_table(const std::vector<ValidationResult>& results) {
   return s;
 }
 
-void write_trajectory_data(const ValidationResult& result, std::ostream& out) {
-  out << "# sample closed-loop runs of schedule " << one_line_text(result.name) << ": time_s x_m y_m status"
-      << " (0 off, 1 booting, 2 on); one block per run\n";
+void write_trajectory_data(const ValidationResult& result, std::ostream& out,
+                           const std::vector<std::string>& modules) {
+  out << "# sample closed-loop runs of schedule " << one_line_text(result.name) << ": time_s x_m y_m status";
+  if (modules.size() < 2) {
+    out << " (0 off, 1 booting, 2 on); one block per run\n";
+  } else {
+    out << " (0 off";
+    for (std::size_t m = 0; m < modules.size(); ++m)
+      out << ", " << 1 + 2 * m << " " << modules[m] << " booting, " << 2 + 2 * m << " " << modules[m] << " on";
+    out << "); one block per run\n";
+  }
+  // One module keeps the codes 0, 1, 2; module m's are 1 + 2m (booting) and 2 + 2m (on).
+  auto code = [&](const TrajectoryPoint& p) {
+    const int s = static_cast<int>(p.status);
+    return s == 0 || modules.size() < 2 ? s : s + 2 * static_cast<int>(p.module);
+  };
   for (std::size_t r = 0; r < result.trajectories.size(); ++r) {
     if (r > 0) out << "\n\n";
     out << "# run " << r << "\n";
     for (const TrajectoryPoint& p : result.trajectories[r])
-      out << fmt::format("{:.4f} {:.5f} {:.5f} {}\n", p.time_s, p.x_m, p.y_m, static_cast<int>(p.status));
+      out << fmt::format("{:.4f} {:.5f} {:.5f} {}\n", p.time_s, p.x_m, p.y_m, code(p));
   }
 }
 
@@ -253,7 +266,7 @@ std::vector<std::string> write_validation_outputs(const std::vector<ValidationRe
   for (const ValidationResult& r : results) {
     const fs::path p = out / "trajectories" / (r.name + ".dat");
     AtomicFile f(p.string());
-    write_trajectory_data(r, f.stream());
+    write_trajectory_data(r, f.stream(), sc.mdp_module_names());
     f.commit();
     written.push_back(p.string());
   }

@@ -25,7 +25,9 @@ std::string validation_table(const std::vector<ValidationResult>& results);
 
 // gnuplot data of the recorded runs: "time_s x_m y_m status" (status 0 off, 1 booting, 2 on),
 // one block per run separated by two blank lines (gnuplot's `index`), with a comment header.
-void write_trajectory_data(const ValidationResult& result, std::ostream& out);
+// With two or more modules (`modules`: their names) module m booting is 1 + 2m and on 2 + 2m.
+void write_trajectory_data(const ValidationResult& result, std::ostream& out,
+                           const std::vector<std::string>& modules = {});
 // gnuplot data of where the recorded runs collided: "x_m y_m run", one row per recorded run that
 // ended in a collision (its last point in write_trajectory_data, same precision), in run order.
 // Returns the number of rows.
