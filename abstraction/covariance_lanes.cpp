@@ -78,9 +78,11 @@ void predict_covariance_lanes_linear(std::size_t n, CovLanes p, const double* __
   }
 }
 
-void update_covariance_lanes(std::size_t n, double* const* xh_in, const double* const* x_in,
-                             const float* const* z_in, CovLanes p, const double* __restrict run,
-                             double sigma) {
+namespace {
+
+// H = I, R = sigma^2 I: the original form, kept as it was (its results bit for bit, its speed).
+void update_full(std::size_t n, double* const* xh_in, const double* const* x_in, const float* const* z_in,
+                 CovLanes p, const double* __restrict run, double sigma) {
   double* __restrict e0 = xh_in[0];
   double* __restrict e1 = xh_in[1];
   double* __restrict e2 = xh_in[2];
@@ -161,13 +163,116 @@ void update_covariance_lanes(std::size_t n, double* const* xh_in, const double* 
   }
 }
 
+// A partial H (or one sigma per component): the same Cholesky algebra with R = diag(r_k) and
+// each inverse pivot multiplied by the component's mask m_k (1 measured, 0 not). An unmeasured
+// component's pivot is sqrt(d_k + 1) (d_k >= 0 its Schur complement, so it is finite and
+// positive) times a zero: its column of L, its w_k and y_k and its row of W vanish, which leaves
+// the Cholesky factor of H P H^T + R on the measured components. Its innovation is formed
+// (the noise is drawn anyway) and multiplied by zero.
+void update_partial(std::size_t n, double* const* xh_in, const double* const* x_in, const float* const* z_in,
+                    CovLanes p, const double* __restrict run, const MeasurementModel& model) {
+  double* __restrict e0 = xh_in[0];
+  double* __restrict e1 = xh_in[1];
+  double* __restrict e2 = xh_in[2];
+  double* __restrict e3 = xh_in[3];
+  const double* __restrict x0 = x_in[0];
+  const double* __restrict x1 = x_in[1];
+  const double* __restrict x2 = x_in[2];
+  const double* __restrict x3 = x_in[3];
+  const float* __restrict z0 = z_in[0];
+  const float* __restrict z1 = z_in[1];
+  const float* __restrict z2 = z_in[2];
+  const float* __restrict z3 = z_in[3];
+  const CovEntries P(p);
+  float mk[4], r[4];
+  double s[4];
+  for (int k = 0; k < 4; ++k) {
+    const bool on = k < model.dim && model.measured[static_cast<std::size_t>(k)];
+    mk[k] = on ? 1.0f : 0.0f;
+    s[k] = on ? model.sigma[static_cast<std::size_t>(k)] : 0.0;
+    const float sf = static_cast<float>(s[k]);
+    r[k] = sf * sf + (1.0f - mk[k]);  // the unmeasured pivot's + 1
+  }
+  const float m0 = mk[0], m1 = mk[1], m2 = mk[2], m3 = mk[3], r0 = r[0], r1 = r[1], r2 = r[2], r3 = r[3];
+  const double s0 = s[0], s1 = s[1], s2 = s[2], s3 = s[3];
+#pragma GCC ivdep
+  for (std::size_t l = 0; l < n; ++l) {
+    const float m = static_cast<float>(run[l]);
+    const float a00 = P.p00[l], a01 = P.p01[l], a02 = P.p02[l], a03 = P.p03[l], a11 = P.p11[l], a12 = P.p12[l],
+                a13 = P.p13[l], a22 = P.p22[l], a23 = P.p23[l], a33 = P.p33[l];
+    // S = P + R = L L^T on the measured components.
+    const float l00 = std::sqrt(a00 + r0), i0 = m0 / l00;
+    const float l10 = a01 * i0, l20 = a02 * i0, l30 = a03 * i0;
+    const float l11 = std::sqrt(a11 + r1 - l10 * l10), i1 = m1 / l11;
+    const float l21 = (a12 - l20 * l10) * i1, l31 = (a13 - l30 * l10) * i1;
+    const float l22 = std::sqrt(a22 + r2 - l20 * l20 - l21 * l21), i2 = m2 / l22;
+    const float l32 = (a23 - l30 * l20 - l31 * l21) * i2;
+    const float l33 = std::sqrt(a33 + r3 - l30 * l30 - l31 * l31 - l32 * l32), i3 = m3 / l33;
+    const float n0 = static_cast<float>(x0[l] + s0 * z0[l] - e0[l]);
+    const float n1 = static_cast<float>(x1[l] + s1 * z1[l] - e1[l]);
+    const float n2 = static_cast<float>(x2[l] + s2 * z2[l] - e2[l]);
+    const float n3 = static_cast<float>(x3[l] + s3 * z3[l] - e3[l]);
+    const float w0 = n0 * i0, w1 = (n1 - l10 * w0) * i1, w2 = (n2 - l20 * w0 - l21 * w1) * i2,
+                w3 = (n3 - l30 * w0 - l31 * w1 - l32 * w2) * i3;
+    const float y3 = w3 * i3, y2 = (w2 - l32 * y3) * i2, y1 = (w1 - l21 * y2 - l31 * y3) * i1,
+                y0 = (w0 - l10 * y1 - l20 * y2 - l30 * y3) * i0;
+    const double md = run[l];
+    e0[l] += md * static_cast<double>(a00 * y0 + a01 * y1 + a02 * y2 + a03 * y3);
+    e1[l] += md * static_cast<double>(a01 * y0 + a11 * y1 + a12 * y2 + a13 * y3);
+    e2[l] += md * static_cast<double>(a02 * y0 + a12 * y1 + a22 * y2 + a23 * y3);
+    e3[l] += md * static_cast<double>(a03 * y0 + a13 * y1 + a23 * y2 + a33 * y3);
+    auto column = [&](float c0, float c1, float c2, float c3, float& u0, float& u1, float& u2, float& u3) {
+      u0 = c0 * i0;
+      u1 = (c1 - l10 * u0) * i1;
+      u2 = (c2 - l20 * u0 - l21 * u1) * i2;
+      u3 = (c3 - l30 * u0 - l31 * u1 - l32 * u2) * i3;
+    };
+    float w00, w10, w20, w30, w01, w11, w21, w31, w02, w12, w22, w32, w03, w13, w23, w33;
+    column(a00, a01, a02, a03, w00, w10, w20, w30);
+    column(a01, a11, a12, a13, w01, w11, w21, w31);
+    column(a02, a12, a22, a23, w02, w12, w22, w32);
+    column(a03, a13, a23, a33, w03, w13, w23, w33);
+    P.p00[l] -= m * (w00 * w00 + w10 * w10 + w20 * w20 + w30 * w30);
+    P.p01[l] -= m * (w00 * w01 + w10 * w11 + w20 * w21 + w30 * w31);
+    P.p02[l] -= m * (w00 * w02 + w10 * w12 + w20 * w22 + w30 * w32);
+    P.p03[l] -= m * (w00 * w03 + w10 * w13 + w20 * w23 + w30 * w33);
+    P.p11[l] -= m * (w01 * w01 + w11 * w11 + w21 * w21 + w31 * w31);
+    P.p12[l] -= m * (w01 * w02 + w11 * w12 + w21 * w22 + w31 * w32);
+    P.p13[l] -= m * (w01 * w03 + w11 * w13 + w21 * w23 + w31 * w33);
+    P.p22[l] -= m * (w02 * w02 + w12 * w12 + w22 * w22 + w32 * w32);
+    P.p23[l] -= m * (w02 * w03 + w12 * w13 + w22 * w23 + w32 * w33);
+    P.p33[l] -= m * (w03 * w03 + w13 * w13 + w23 * w23 + w33 * w33);
+  }
+}
+
+}  // namespace
+
+void update_covariance_lanes(std::size_t n, double* const* xh, const double* const* x, const float* const* z,
+                             CovLanes p, const double* run, const MeasurementModel& m) {
+  // Written out, not m.is_full_uniform(): this file calls no inline function of another header
+  // that could be left out of line (see law_kernel.cpp's top).
+  bool full = m.dim > 0;
+  for (int k = 0; k < m.dim; ++k)
+    full = full && m.measured[static_cast<std::size_t>(k)] && m.sigma[static_cast<std::size_t>(k)] == m.sigma[0];
+  if (full)
+    update_full(n, xh, x, z, p, run, m.sigma[0]);
+  else
+    update_partial(n, xh, x, z, p, run, m);
+}
+
 std::size_t trigger_lanes(std::size_t n, const double* __restrict xh0, const double* __restrict xh1,
-                          CovLanes p, const double* __restrict run, const Cov& q_target, double eps_var,
-                          double wx, double wy, double eps2, unsigned char* __restrict stop) {
+                          CovLanes p, const double* __restrict run, const Cov& q_target,
+                          const MeasurementModel& loc, double eps_var, double wx, double wy, double eps2,
+                          unsigned char* __restrict stop) {
   double q[kCovEntries];
+  bool compared[kCovEntries];  // the measured block (every entry when loc measures everything)
   for (int r = 0; r < kMaxStateDim; ++r)
-    for (int c = r; c < kMaxStateDim; ++c)
+    for (int c = r; c < kMaxStateDim; ++c) {
       q[cov_entry(r, c)] = r < q_target.rows() && c < q_target.cols() ? q_target(r, c) : 0.0;
+      const bool rm = r >= loc.dim || loc.measured[static_cast<std::size_t>(r)];
+      const bool cm = c >= loc.dim || loc.measured[static_cast<std::size_t>(c)];
+      compared[cov_entry(r, c)] = rm && cm;
+    }
   std::size_t stopped = 0;
   for (std::size_t l = 0; l < n; ++l) {
     stop[l] = 0;
@@ -175,7 +280,8 @@ std::size_t trigger_lanes(std::size_t n, const double* __restrict xh0, const dou
     const double ex = xh0[l] - wx, ey = xh1[l] - wy;
     if (ex * ex + ey * ey >= eps2) continue;
     double dev = 0.0;
-    for (int k = 0; k < kCovEntries; ++k) dev = std::max(dev, std::abs(static_cast<double>(p[k][l]) - q[k]));
+    for (int k = 0; k < kCovEntries; ++k)
+      if (compared[k]) dev = std::max(dev, std::abs(static_cast<double>(p[k][l]) - q[k]));
     if (dev < eps_var) {
       stop[l] = 1;
       ++stopped;

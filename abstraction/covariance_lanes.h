@@ -8,6 +8,7 @@
 #include <cstddef>
 
 #include "abstraction/belief_particles.h"
+#include "abstraction/measurement_model.h"
 
 // Compiled once per instruction set, into the namespace TRADEOFF_KERNEL_NS names (see
 // abstraction/CMakeLists.txt); everything else, the tests included, sees the generic build.
@@ -31,18 +32,23 @@ void predict_covariance_lanes(std::size_t n, const double* e2, const double* cos
 void predict_covariance_lanes_linear(std::size_t n, CovLanes p, const double* run, const double (&f)[2][2],
                                      double q);
 
-// Measurement z = x + sigma * noise (H = I) for every running lane: x_hat += K (z - x_hat),
-// P <- (I - K) P with K = P (P + sigma^2 I)^-1, through the Cholesky factor of P + sigma^2 I.
-// sigma = 0 is an exact measurement (x_hat = x, P = 0).
+// Measurement z = H x + diag(sigma) noise of the components m measures, for every running lane:
+// x_hat += K (z - H x_hat), P <- P - K H P with K = P H^T (H P H^T + R)^-1, through the Cholesky
+// factor of P + R in which an unmeasured component's pivot is dropped (its inverse pivot is 0,
+// so its row and column leave the factor). All four normals of `noise` are drawn whatever m
+// measures, so that the random streams do not depend on it. With H = I and one sigma, sigma = 0
+// is an exact measurement (x_hat = x, P = 0); a partial H needs positive sigmas.
 void update_covariance_lanes(std::size_t n, double* const* xh, const double* const* x,
-                             const float* const* noise, CovLanes p, const double* run, double sigma);
+                             const float* const* noise, CovLanes p, const double* run,
+                             const MeasurementModel& m);
 
-// For the trigger of eq. (termrule): stop[l] = 1 where lane l runs, max |P_l - Q| < eps_var and
+// For the trigger of eq. (termrule): stop[l] = 1 where lane l runs, max |P_l - Q| < eps_var over
+// the entries whose row and column `loc` measures (all of them when it measures everything) and
 // the estimate is within eps_mean of the waypoint (squared distance below eps2). Returns how many.
 // A Q smaller than 4x4 is compared as if padded with zeros.
 std::size_t trigger_lanes(std::size_t n, const double* xh0, const double* xh1, CovLanes p,
-                          const double* run, const Cov& q_target, double eps_var, double wx,
-                          double wy, double eps2, unsigned char* stop);
+                          const double* run, const Cov& q_target, const MeasurementModel& loc,
+                          double eps_var, double wx, double wy, double eps2, unsigned char* stop);
 
 }  // namespace TRADEOFF_KERNEL_NS
 using namespace TRADEOFF_KERNEL_NS;

@@ -7,11 +7,11 @@ namespace tradeoff {
 namespace {
 
 // One period of the recursion from an a-posteriori P to the next a-posteriori P.
-Cov riccati_period(const Cov& P, const Cov& F, const Cov& Qd, double sigma, int steps) {
+Cov riccati_period(const Cov& P, const Cov& F, const Cov& Qd, const MeasurementModel& m) {
   Cov Pm = P;
-  for (int k = 0; k < steps; ++k) covariance_predict(Pm, F, Qd);
+  for (int k = 0; k < m.period_steps; ++k) covariance_predict(Pm, F, Qd);
   Cov Pp = Pm;
-  covariance_update(Pp, sigma);
+  covariance_update(Pp, m);
   return Pp;
 }
 
@@ -40,8 +40,35 @@ Cov covariance_update(Cov& P, double sigma) {
   return K;
 }
 
-Cov steady_state_covariance(const Cov& F, const Cov& Qd, double sigma, int steps) {
-  if (steps < 1) throw std::invalid_argument("steady_state_covariance: steps must be >= 1");
+Cov covariance_update(Cov& P, const MeasurementModel& m) {
+  // H = I with one sigma: the original form, kept as it was so that its results stay bit for bit.
+  if (m.is_full_uniform()) return covariance_update(P, m.sigma[0]);
+  const int n = static_cast<int>(P.rows());
+  if (m.dim != n) throw std::invalid_argument("covariance_update: the measurement model's dimension differs from P's");
+  std::array<int, kMaxStateDim> rows{};  // the measured components
+  int k = 0;
+  for (int c = 0; c < n; ++c)
+    if (m.measures(c)) rows[static_cast<std::size_t>(k++)] = c;
+  Cov K = Cov::Zero(n, n);
+  if (k == 0) return K;
+  Cov PHt(n, k), S(k, k);  // P H^T and H P H^T + R
+  for (int a = 0; a < k; ++a) {
+    const int ra = rows[static_cast<std::size_t>(a)];
+    PHt.col(a) = P.col(ra);
+    for (int b = 0; b < k; ++b) S(a, b) = P(ra, rows[static_cast<std::size_t>(b)]);
+    const double s = m.sigma[static_cast<std::size_t>(ra)];
+    S(a, a) += s * s;
+  }
+  const Eigen::LLT<Cov> llt(S);
+  const Cov gain = llt.solve(PHt.transpose()).transpose();  // P H^T S^-1, n x k
+  for (int a = 0; a < k; ++a) K.col(rows[static_cast<std::size_t>(a)]) = gain.col(a);
+  const Cov P_next = P - gain * PHt.transpose();
+  P = 0.5 * (P_next + P_next.transpose());
+  return K;
+}
+
+Cov steady_state_covariance(const Cov& F, const Cov& Qd, const MeasurementModel& m) {
+  if (m.period_steps < 1) throw std::invalid_argument("steady_state_covariance: steps must be >= 1");
   Cov P = Cov::Zero(F.rows(), F.cols());
   // The iteration converges geometrically; when rounding noise (huge noise against small
   // measurement noise) keeps the change above the threshold, it stops once the change has not
@@ -50,7 +77,7 @@ Cov steady_state_covariance(const Cov& F, const Cov& Qd, double sigma, int steps
   double best = std::numeric_limits<double>::infinity();
   int since_best = 0;
   for (int it = 0; it < 200000; ++it) {
-    Cov next = riccati_period(P, F, Qd, sigma, steps);
+    Cov next = riccati_period(P, F, Qd, m);
     const double change = (next - P).cwiseAbs().maxCoeff();
     P = next;
     if (!P.allFinite()) break;  // diverged: the caller refuses it
@@ -65,8 +92,20 @@ Cov steady_state_covariance(const Cov& F, const Cov& Qd, double sigma, int steps
   return P;
 }
 
+Cov steady_state_covariance(const Cov& F, const Cov& Qd, double sigma, int steps) {
+  return steady_state_covariance(F, Qd, full_measurement(static_cast<int>(F.rows()), sigma, steps));
+}
+
+Cov riccati_change(const Cov& P, const Cov& F, const Cov& Qd, const MeasurementModel& m) {
+  return riccati_period(P, F, Qd, m) - P;
+}
+
+double riccati_residual(const Cov& P, const Cov& F, const Cov& Qd, const MeasurementModel& m) {
+  return riccati_change(P, F, Qd, m).cwiseAbs().maxCoeff();
+}
+
 double riccati_residual(const Cov& P, const Cov& F, const Cov& Qd, double sigma, int steps) {
-  return (riccati_period(P, F, Qd, sigma, steps) - P).cwiseAbs().maxCoeff();
+  return riccati_residual(P, F, Qd, full_measurement(static_cast<int>(F.rows()), sigma, steps));
 }
 
 }  // namespace tradeoff

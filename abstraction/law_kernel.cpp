@@ -324,13 +324,14 @@ void step_lanes(Lanes& L, const RobotDynamics& dyn, double wx, double wy) {
   }
 }
 
-// x_hat += K (x + sigma * xi - x_hat) for every running lane; H = I.
+// x_hat += K (x + sigma_k * xi - x_hat) for every running lane, sigma_k the std of component k
+// (0 where it is not measured: K's column there is zero).
 template <int D>
 __attribute__((noinline)) void measure(std::size_t n, double* const* __restrict e_in,
                                        const double* const* __restrict x_in,
                                        const float* const* __restrict z_in,
                                        const double* __restrict run, const double (&k)[4][4],
-                                       double sigma) {
+                                       const double (&sigma)[4]) {
   double* __restrict e0 = e_in[0];
   double* __restrict e1 = e_in[1];
   double* __restrict e2 = e_in[D > 2 ? 2 : 0];
@@ -346,14 +347,15 @@ __attribute__((noinline)) void measure(std::size_t n, double* const* __restrict 
   double kk[4][4];
   for (int r = 0; r < 4; ++r)
     for (int c = 0; c < 4; ++c) kk[r][c] = k[r][c];
+  const double s0 = sigma[0], s1 = sigma[1], s2 = sigma[2], s3 = sigma[3];
   for (std::size_t l = 0; l < n; ++l) {
     const double m = run[l];
-    const double i0 = x0[l] + sigma * z0[l] - e0[l], i1 = x1[l] + sigma * z1[l] - e1[l];
+    const double i0 = x0[l] + s0 * z0[l] - e0[l], i1 = x1[l] + s1 * z1[l] - e1[l];
     if constexpr (D == 2) {
       e0[l] += m * (kk[0][0] * i0 + kk[0][1] * i1);
       e1[l] += m * (kk[1][0] * i0 + kk[1][1] * i1);
     } else {
-      const double i2 = x2[l] + sigma * z2[l] - e2[l], i3 = x3[l] + sigma * z3[l] - e3[l];
+      const double i2 = x2[l] + s2 * z2[l] - e2[l], i3 = x3[l] + s3 * z3[l] - e3[l];
       e0[l] += m * (kk[0][0] * i0 + kk[0][1] * i1 + kk[0][2] * i2 + kk[0][3] * i3);
       e1[l] += m * (kk[1][0] * i0 + kk[1][1] * i1 + kk[1][2] * i2 + kk[1][3] * i3);
       e2[l] += m * (kk[2][0] * i0 + kk[2][1] * i1 + kk[2][2] * i2 + kk[2][3] * i3);
@@ -363,17 +365,20 @@ __attribute__((noinline)) void measure(std::size_t n, double* const* __restrict 
 }
 
 // The same measurement with each lane's own covariance and gain (the extended filter, dim 4).
-void measure_lanes_own_covariance(Lanes& L, float* const* p, double sigma) {
+void measure_lanes_own_covariance(Lanes& L, float* const* p, const MeasurementModel& sensor) {
   double* e[4] = {L.xh[0].data(), L.xh[1].data(), L.xh[2].data(), L.xh[3].data()};
   const double* x[4] = {L.x[0].data(), L.x[1].data(), L.x[2].data(), L.x[3].data()};
   const float* z[4] = {L.noise[0].data(), L.noise[1].data(), L.noise[2].data(), L.noise[3].data()};
-  update_covariance_lanes(L.count, e, x, z, p, L.running.data(), sigma);
+  update_covariance_lanes(L.count, e, x, z, p, L.running.data(), sensor);
 }
 
-void measure_lanes(Lanes& L, int dim, const Cov& K, double sigma) {
+void measure_lanes(Lanes& L, int dim, const Cov& K, const MeasurementModel& sensor) {
   double k[4][4] = {};
   for (int r = 0; r < dim; ++r)
     for (int c = 0; c < dim; ++c) k[r][c] = K(r, c);
+  double sigma[4] = {};
+  for (int c = 0; c < dim; ++c)
+    sigma[c] = sensor.measured[static_cast<std::size_t>(c)] ? sensor.sigma[static_cast<std::size_t>(c)] : 0.0;
   double* e[4] = {L.xh[0].data(), L.xh[1].data(), L.xh[2].data(), L.xh[3].data()};
   const double* x[4] = {L.x[0].data(), L.x[1].data(), L.x[2].data(), L.x[3].data()};
   const float* z[4] = {L.noise[0].data(), L.noise[1].data(), L.noise[2].data(), L.noise[3].data()};
@@ -500,30 +505,31 @@ std::uint64_t run_law_tile(const LawSimulator& sim, BeliefParticles& b, const La
         if (L.running[l] > 0.0) observer->on_step(L.slot[l], L.x[0][l], L.x[1][l], loc_on, phase.booting);
     running -= collide_lanes(L, coll);
 
-    // Measurement z = x + v at the active sensor's rate; the gain is shared (H = I).
-    const int period = loc_on ? sensors.localization_steps : sensors.odometry_steps;
-    const double sigma = loc_on ? sensors.sigma_localization : sensors.sigma_odometry;
+    // Measurement z = H x + v at the active sensor's rate, with its H and R.
+    const MeasurementModel& sensor = loc_on ? sensors.localization : sensors.odometry;
+    const int period = sensor.period_steps;
     bool measured = false;
     if (++b.steps_since_measurement >= period) {
       b.steps_since_measurement = 0;
       measured = true;
       draw_normals(L, measurement_noise, static_cast<std::uint32_t>(step_counter), b.stream_offset, dim);
       if (own_p) {
-        measure_lanes_own_covariance(L, pl, sigma);
+        measure_lanes_own_covariance(L, pl, sensor);
       } else {
-        const Cov K = covariance_update(b.P, sigma);
-        measure_lanes(L, dim, K, sigma);
+        const Cov K = covariance_update(b.P, sensor);
+        measure_lanes(L, dim, K, sensor);
       }
     }
 
     // Trigger of eq. (termrule) once localization is on, checked when the estimate is new.
     if (own_p && loc_on && measured && phase.q_target != nullptr) {
       running -= trigger_lanes(L.count, L.xh[0].data(), L.xh[1].data(), pl, L.running.data(),
-                               *phase.q_target, eps_var, phase.wx, phase.wy, eps2, L.stop.data());
+                               *phase.q_target, sensors.localization, eps_var, phase.wx, phase.wy, eps2,
+                               L.stop.data());
       for (std::size_t l = 0; l < L.count; ++l)
         if (L.stop[l]) L.running[l] = 0.0;
     } else if (!own_p && loc_on && measured && phase.q_target != nullptr &&
-               (b.P - *phase.q_target).cwiseAbs().maxCoeff() < eps_var) {
+               measured_block_deviation(b.P, *phase.q_target, sensors.localization) < eps_var) {
       for (std::size_t l = 0; l < L.count; ++l) {
         if (L.running[l] == 0.0) continue;
         const double ex = L.xh[0][l] - phase.wx, ey = L.xh[1][l] - phase.wy;

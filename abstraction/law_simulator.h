@@ -12,6 +12,7 @@
 #include "abstraction/belief_particles.h"
 #include "abstraction/collision_map.h"
 #include "abstraction/kernel_isa.h"
+#include "abstraction/measurement_model.h"
 #include "abstraction/random_stream.h"
 #include "abstraction/robot_dynamics.h"
 
@@ -55,9 +56,10 @@ class StepObserver {
   virtual void on_step(std::uint32_t slot, double x_m, double y_m, bool localization_on, bool booting) = 0;
 };
 
+// The robot's two sensors as the filter sees them: odometry while localization is not on,
+// localization while it is (what each measures, its noise, its period in steps).
 struct SensorTiming {
-  double sigma_odometry, sigma_localization;
-  int odometry_steps, localization_steps;  // measurement periods in integration steps
+  MeasurementModel odometry, localization;
 };
 
 // The nominal state after each step of one law, shared by the law's tiles: every tile starts from

@@ -16,6 +16,36 @@ int NominalChain::sbo_target(int i, int boot_steps) const {
   return -1;
 }
 
+namespace {
+
+// Q(x) must be a fixed point: B~_i carries all of it (its particles' covariance, and the spread
+// of their true states). A component the localization's measurements leave undetectable at the
+// linearization (a random walk that nothing measures and that moves nothing measured, e.g. the
+// heading of a position-only sensor at rest) keeps growing, and its on-law could never settle:
+// refused, naming the components. Only a partial H can do this; a full one measures them all.
+void require_converged(const Scenario& sc, const Cov& q, const Cov& F, const Cov& Qd, const MeasurementModel& loc,
+                       const std::string& law_name) {
+  if (loc.measured_count() == loc.dim) return;
+  const Cov change = riccati_change(q, F, Qd, loc);
+  const std::vector<std::string>& names = state_component_names(sc.model);
+  std::string diverging;
+  for (int k = 0; k < loc.dim; ++k)
+    if (!(std::abs(change(k, k)) <= 1e-9 * (1.0 + std::abs(q(k, k)))))
+      diverging += (diverging.empty() ? "" : ", ") + names[static_cast<std::size_t>(k)];
+  if (diverging.empty()) return;
+  std::string measured;
+  for (int k = 0; k < loc.dim; ++k)
+    if (loc.measures(k)) measured += (measured.empty() ? "" : ", ") + names[static_cast<std::size_t>(k)];
+  throw InputError(sc.source_path, 0, "sensors.localization.measures",
+                   law_name + ": with localization on, the filter's variance of " + diverging +
+                       " grows without bound (the measured [" + measured +
+                       "] leave it unobservable where the law would trigger), so its covariance has no "
+                       "steady state Q_i and the on-law could never settle; expected " + diverging +
+                       " added to sensors.localization.measures");
+}
+
+}  // namespace
+
 NominalChain compute_nominal_chain(const Scenario& sc, const RobotDynamics& dyn,
                                    const SensorTiming& sensors) {
   NominalChain chain;
@@ -32,12 +62,13 @@ NominalChain compute_nominal_chain(const Scenario& sc, const RobotDynamics& dyn,
   const bool linear = sc.model == RobotModel::linear2d;
   Cov q_linear;
   if (linear) {
-    q_linear = steady_state_covariance(dyn.transition_jacobian(chain.initial.data()), Qd,
-                                       sensors.sigma_localization, sensors.localization_steps);
+    q_linear = steady_state_covariance(dyn.transition_jacobian(chain.initial.data()), Qd, sensors.localization);
     if (!q_linear.allFinite())
       throw InputError(sc.source_path, 0, "process_noise.sigma_w",
                        "the steady-state covariance with localization on is not finite; expected a smaller "
                        "process_noise.sigma_w (or sensors.localization.sigma)");
+    require_converged(sc, q_linear, dyn.transition_jacobian(chain.initial.data()), Qd, sensors.localization,
+                      "the linear robot");
   }
 
   std::array<double, kMaxStateDim> x = chain.initial;
@@ -69,19 +100,19 @@ NominalChain compute_nominal_chain(const Scenario& sc, const RobotDynamics& dyn,
                                "that keep the closed loop stable");
       const double dx = x[0] - w.x_m, dy = x[1] - w.y_m, d2 = dx * dx + dy * dy;
       if (reach_step < 0 && d2 < reach2) reach_step = t + 1;
-      if (++since_measurement >= sensors.localization_steps) {
+      if (++since_measurement >= sensors.localization.period_steps) {
         since_measurement = 0;
-        covariance_update(P, sensors.sigma_localization);
+        covariance_update(P, sensors.localization);
         if (trigger_step < 0 && d2 < eps2 && t + 1 <= timeout_steps) {
           const Cov q = linear ? q_linear
-                               : steady_state_covariance(dyn.transition_jacobian(x.data()), Qd,
-                                                         sensors.sigma_localization,
-                                                         sensors.localization_steps);
+                               : steady_state_covariance(dyn.transition_jacobian(x.data()), Qd, sensors.localization);
           if (!q.allFinite())
             throw InputError(sc.source_path, 0, "process_noise.sigma_w",
                              law_name + ": the steady-state covariance with localization on is not finite; "
                              "expected a smaller process_noise.sigma_w (or sensors.localization.sigma)");
-          if ((P - q).cwiseAbs().maxCoeff() < sc.controller.eps_var) {
+          if (!linear) require_converged(sc, q, dyn.transition_jacobian(x.data()), Qd, sensors.localization, law_name);
+          // The trigger compares the block of the measured components (all of P when H = I).
+          if (measured_block_deviation(P, q, sensors.localization) < sc.controller.eps_var) {
             trigger_step = t + 1;
             law.belief_mean = x;
             law.q = q;

@@ -45,9 +45,13 @@ struct Point2 {
 
 using Polygon = std::vector<Point2>;  // simple polygon, vertices in order, not closed
 
+// One sensor as written (`sensors.odometry`, `sensors.localization`): z = H x + v at rate_hz, H
+// the rows of the identity for the measured components (abstraction/measurement_model.h).
 struct Sensor {
-  double sigma = 0.0;   // measurement noise std (m for positions, m/s and rad for v, theta)
+  double sigma = 0.0;   // noise std on every measured component (m for positions, m/s and rad for v, theta)
   double rate_hz = 0.0;
+  std::vector<int> measures;            // measured state components, as written; empty: all of them
+  std::vector<double> component_sigma;  // `sigma` as a list: one std per entry of `measures`
 };
 
 struct Workspace {

@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -11,6 +12,7 @@
 
 #include "abstraction/collision_map.h"
 #include "abstraction/geometry.h"
+#include "abstraction/measurement_model.h"
 #include "abstraction/simulation_setup.h"
 #include "common/input_error.h"
 #include "common/one_line_text.h"
@@ -181,10 +183,49 @@ class Loader {
     return poly;
   }
 
-  Sensor sensor(const YAML::Node& v, const std::string& path) const {
-    check_keys(v, path, {"sigma", "rate_hz"});
-    return Sensor{positive(required(v, path, "sigma"), path + ".sigma"),
-                  positive(required(v, path, "rate_hz"), path + ".rate_hz")};
+  // One sensor mapping {sigma, rate_hz, measures} of a `model` robot (docs/scenario-format.md).
+  Sensor sensor(const YAML::Node& v, const std::string& path, RobotModel model) const {
+    check_keys(v, path, {"sigma", "rate_hz", "measures"});
+    const std::vector<std::string>& names = state_component_names(model);
+    const std::string expected_names = component_list_text(model) + " (model " + robot_model_name(model) + ")";
+    Sensor s;
+    if (const YAML::Node m = v["measures"]; m.IsDefined()) {
+      if (!m.IsSequence() || m.size() == 0)
+        fail(m, path + ".measures", "expected a non-empty list of state components from " + expected_names);
+      for (std::size_t e = 0; e < m.size(); ++e) {
+        const std::string field = path + ".measures[" + std::to_string(e) + "]";
+        const std::string text = m[e].IsScalar() ? m[e].Scalar() : std::string();
+        const auto it = std::find(names.begin(), names.end(), text);
+        if (it == names.end())
+          fail(m[e], field, "unknown state component '" + one_line_text(text) + "'; expected one of " + expected_names);
+        const int k = static_cast<int>(it - names.begin());
+        if (std::find(s.measures.begin(), s.measures.end(), k) != s.measures.end())
+          fail(m[e], field, text + " is listed twice; expected each of " + expected_names + " at most once");
+        s.measures.push_back(k);
+      }
+    }
+    const YAML::Node sigma = required(v, path, "sigma");
+    if (sigma.IsSequence()) {
+      // A list gives one std per measured component, in the order of `measures` (all
+      // components in the model's order when `measures` is left out).
+      if (s.measures.empty())
+        for (int k = 0; k < static_cast<int>(names.size()); ++k) s.measures.push_back(k);
+      std::string listed;
+      for (int k : s.measures) listed += (listed.empty() ? "" : ", ") + names[static_cast<std::size_t>(k)];
+      if (sigma.size() != s.measures.size())
+        fail(sigma, path + ".sigma",
+             "a list of " + std::to_string(sigma.size()) + " values for the " + std::to_string(s.measures.size()) +
+                 " measured components [" + listed + "]; expected one positive number per entry of " +
+                 (v["measures"].IsDefined() ? path + ".measures" : "the model's components " + expected_names) +
+                 ", or one number for all");
+      for (std::size_t e = 0; e < sigma.size(); ++e)
+        s.component_sigma.push_back(positive(sigma[e], path + ".sigma[" + std::to_string(e) + "]"));
+      s.sigma = s.component_sigma.front();
+    } else {
+      s.sigma = positive(sigma, path + ".sigma");
+    }
+    s.rate_hz = positive(required(v, path, "rate_hz"), path + ".rate_hz");
+    return s;
   }
 
   Scenario load(const YAML::Node& root) const;
@@ -218,8 +259,8 @@ Scenario Loader::load(const YAML::Node& root) const {
 
   const YAML::Node sensors = required(root, "", "sensors");
   check_keys(sensors, "sensors", {"odometry", "localization"});
-  sc.odometry = sensor(required(sensors, "sensors", "odometry"), "sensors.odometry");
-  sc.localization = sensor(required(sensors, "sensors", "localization"), "sensors.localization");
+  sc.odometry = sensor(required(sensors, "sensors", "odometry"), "sensors.odometry", sc.model);
+  sc.localization = sensor(required(sensors, "sensors", "localization"), "sensors.localization", sc.model);
   for (const auto& [s, key] : {std::pair{sc.odometry, "odometry"}, std::pair{sc.localization, "localization"}}) {
     if (!(sc.dt_s < 1.0 / s.rate_hz))
       fail(dt, "dt_s", "expected an integration step smaller than the " + std::string(key) +
@@ -463,6 +504,14 @@ Scenario load_scenario_text(const std::string& text, const std::string& source_n
 }
 
 std::string scenario_fingerprint(const std::string& bytes) { return fingerprint(bytes); }
+
+Sensor load_sensor(const YAML::Node& node, const std::string& path, RobotModel model, const std::string& source_name) {
+  try {
+    return Loader(source_name).sensor(node, path, model);
+  } catch (const YAML::Exception& e) {
+    throw InputError(source_name, e.mark.line >= 0 ? e.mark.line + 1 : 0, path, "unexpected YAML structure: " + e.msg);
+  }
+}
 
 Scenario load_scenario(const std::string& path) {
   std::error_code ec;

@@ -30,6 +30,10 @@ Scenario load_scenario_text(const std::string& yaml_text, const std::string& sou
 // designs built as trees); source_hash stays empty, as there is no text to fingerprint.
 Scenario load_scenario_tree(const YAML::Node& root, const std::string& source_name);
 
+// One sensor mapping ({sigma, rate_hz, measures}, docs/scenario-format.md) of a `model` robot;
+// `path` is its YAML path in errors (sensors.odometry). The caller checks the rate against dt_s.
+Sensor load_sensor(const YAML::Node& node, const std::string& path, RobotModel model, const std::string& source_name);
+
 // The fingerprint Scenario::source_hash holds (16 hex digits of FNV-1a over the bytes), for
 // keys derived from scenarios (a sweep's design keys).
 std::string scenario_fingerprint(const std::string& bytes);

@@ -17,8 +17,8 @@ double robot_radius_m(const Scenario& sc) {
 SimulationSetup::SimulationSetup(const Scenario& sc)
     : dynamics(sc),
       collision(sc.workspace, robot_radius_m(sc)),
-      sensors{sc.odometry.sigma, sc.localization.sigma, period_steps(sc.odometry.rate_hz, sc.dt_s),
-              period_steps(sc.localization.rate_hz, sc.dt_s)},
+      sensors{measurement_model(sc.odometry, sc.model, period_steps(sc.odometry.rate_hz, sc.dt_s)),
+              measurement_model(sc.localization, sc.model, period_steps(sc.localization.rate_hz, sc.dt_s))},
       simulator(dynamics, collision, sensors, sc.controller.eps_mean_m, sc.controller.eps_var,
                 static_cast<int>(std::lround(sc.controller.timeout_s / sc.dt_s))),
       chain(compute_nominal_chain(sc, dynamics, sensors)),

@@ -1,5 +1,6 @@
 tradeoff_test(triangular_mdp_test triangular_mdp_test.cpp tradeoff_abstraction)
 tradeoff_test(kalman_filter_test kalman_filter_test.cpp tradeoff_abstraction)
+tradeoff_test(measurement_model_test measurement_model_test.cpp tradeoff_abstraction)
 tradeoff_test(resampling_test resampling_test.cpp tradeoff_abstraction)
 tradeoff_test(geometry_test geometry_test.cpp tradeoff_abstraction)
 tradeoff_test(scenario_loader_test scenario_loader_test.cpp tradeoff_abstraction)

@@ -116,7 +116,7 @@ TEST(CovarianceLanes, UpdateIsTheKalmanGainAndPosterior) {
     double* e[4] = {L.xh[0].data(), L.xh[1].data(), L.xh[2].data(), L.xh[3].data()};
     const double* x[4] = {L.x[0].data(), L.x[1].data(), L.x[2].data(), L.x[3].data()};
     const float* z[4] = {L.z[0].data(), L.z[1].data(), L.z[2].data(), L.z[3].data()};
-    update_covariance_lanes(L.n, e, x, z, p.data(), L.run.data(), sigma);
+    update_covariance_lanes(L.n, e, x, z, p.data(), L.run.data(), full_measurement(4, sigma, 1));
     for (std::size_t l = 0; l < L.n; ++l) {
       Cov P = ref.get(l);
       // The update cancels to a fraction of the prior, so compare on the prior's scale; the
@@ -165,7 +165,7 @@ TEST(CovarianceLanes, LinearRobotsFilterInTheCornerOfTheLayout) {
   double* e[4] = {L.xh[0].data(), L.xh[1].data(), L.xh[2].data(), L.xh[3].data()};
   const double* x[4] = {L.x[0].data(), L.x[1].data(), L.x[2].data(), L.x[3].data()};
   const float* z[4] = {L.z[0].data(), L.z[1].data(), L.z[2].data(), L.z[3].data()};
-  update_covariance_lanes(L.n, e, x, z, p.data(), L.run.data(), sigma);
+  update_covariance_lanes(L.n, e, x, z, p.data(), L.run.data(), full_measurement(4, sigma, 1));
   for (std::size_t l = 0; l < L.n; ++l) {
     Cov P = expected[l];
     covariance_predict(P, F, dyn.process_covariance());
@@ -229,7 +229,7 @@ TEST(CovarianceLanes, SinglePrecisionFilterTracksTheDoubleOneOverAMission) {
       double* e[4] = {L.xh[0].data(), L.xh[1].data(), L.xh[2].data(), L.xh[3].data()};
       const double* x[4] = {L.x[0].data(), L.x[1].data(), L.x[2].data(), L.x[3].data()};
       const float* z[4] = {L.z[0].data(), L.z[1].data(), L.z[2].data(), L.z[3].data()};
-      update_covariance_lanes(n, e, x, z, p.data(), L.run.data(), sigma);
+      update_covariance_lanes(n, e, x, z, p.data(), L.run.data(), full_measurement(4, sigma, 1));
       for (std::size_t l = 0; l < n; ++l) {
         const Cov K = covariance_update(ref[l], sigma);
         Eigen::Vector4d innov;
@@ -257,7 +257,7 @@ TEST(CovarianceLanes, ExactMeasurementIsTakenAsIs) {
   double* e[4] = {L.xh[0].data(), L.xh[1].data(), L.xh[2].data(), L.xh[3].data()};
   const double* x[4] = {L.x[0].data(), L.x[1].data(), L.x[2].data(), L.x[3].data()};
   const float* z[4] = {L.z[0].data(), L.z[1].data(), L.z[2].data(), L.z[3].data()};
-  update_covariance_lanes(L.n, e, x, z, p.data(), L.run.data(), 0.0);
+  update_covariance_lanes(L.n, e, x, z, p.data(), L.run.data(), full_measurement(4, 0.0, 1));
   for (std::size_t l = 0; l < L.n; ++l) {
     EXPECT_EQ(L.get(l).cwiseAbs().maxCoeff(), 0.0);
     for (int d = 0; d < 4; ++d) EXPECT_EQ(L.xh[d][l], L.x[d][l]);
@@ -276,7 +276,8 @@ TEST(CovarianceLanes, TriggerNeedsBothConditionsAndARunningLane) {
   L.run[3] = 0.0;
   std::vector<unsigned char> stop(4, 7);
   auto p = L.ptrs();
-  const std::size_t k = trigger_lanes(4, L.xh[0].data(), L.xh[1].data(), p.data(), L.run.data(), q, 1e-4,
+  const std::size_t k = trigger_lanes(4, L.xh[0].data(), L.xh[1].data(), p.data(), L.run.data(), q,
+                                      full_measurement(4, 1.0, 1), 1e-4,
                                       1.0, 1.0, 0.05 * 0.05, stop.data());
   EXPECT_EQ(k, 1u);
   EXPECT_EQ(std::vector<unsigned char>(stop), (std::vector<unsigned char>{1, 0, 0, 0}));
@@ -300,7 +301,8 @@ TEST(CovarianceLanes, TriggerIsStrictInBothConditions) {
   std::vector<unsigned char> stop(4, 7);
   auto p = L.ptrs();
   const std::size_t k =
-      trigger_lanes(4, L.xh[0].data(), L.xh[1].data(), p.data(), L.run.data(), q, 0.25, 1.0, 1.0, 0.25, stop.data());
+      trigger_lanes(4, L.xh[0].data(), L.xh[1].data(), p.data(), L.run.data(), q, full_measurement(4, 1.0, 1), 0.25,
+                    1.0, 1.0, 0.25, stop.data());
   EXPECT_EQ(k, 1u);
   EXPECT_EQ(std::vector<unsigned char>(stop), (std::vector<unsigned char>{0, 0, 1, 0}));
 }

@@ -67,6 +67,69 @@ TEST(KalmanFilter, CovarianceStaysSymmetricPositiveSemiDefinite) {
   }
 }
 
+// H = [1 0], R = r: the textbook update written out, K = P H^T / (H P H^T + r),
+// P+ = (I - K H) P; the gain's column of the unmeasured x2 is zero.
+TEST(KalmanFilter, PartialUpdateIsTheTextbookOneWithItsH) {
+  Cov P(2, 2);
+  P << 0.5, 0.2, 0.2, 0.3;
+  MeasurementModel m;
+  m.dim = 2;
+  m.measured = {true, false, false, false};
+  m.sigma = {0.4, 0.0, 0.0, 0.0};
+  const Cov prior = P;
+  const Cov K = covariance_update(P, m);
+  const double s = 0.5 + 0.16;
+  EXPECT_NEAR(K(0, 0), 0.5 / s, 1e-15);
+  EXPECT_NEAR(K(1, 0), 0.2 / s, 1e-15);
+  EXPECT_EQ(K(0, 1), 0.0);
+  EXPECT_EQ(K(1, 1), 0.0);
+  EXPECT_NEAR(P(0, 0), 0.5 - 0.5 * 0.5 / s, 1e-15);
+  EXPECT_NEAR(P(0, 1), 0.2 - 0.5 * 0.2 / s, 1e-15);
+  EXPECT_NEAR(P(1, 1), 0.3 - 0.2 * 0.2 / s, 1e-15);
+  EXPECT_EQ(P(0, 1), P(1, 0));
+  // Eigen's general form with the 1 x 2 H.
+  Eigen::Matrix<double, 1, 2> H;
+  H << 1.0, 0.0;
+  const Eigen::Matrix2d pr = prior;
+  const Eigen::Vector2d k = pr * H.transpose() / (H * pr * H.transpose() + Eigen::Matrix<double, 1, 1>(0.16))(0, 0);
+  const Eigen::Matrix2d post = (Eigen::Matrix2d::Identity() - k * H) * pr;
+  EXPECT_LT((P - Cov(post)).cwiseAbs().maxCoeff(), 1e-15);
+}
+
+// One sigma per component with every component measured: R = diag(sigma_k^2), against the
+// closed form P+ = (P^-1 + R^-1)^-1.
+TEST(KalmanFilter, PerComponentSigmasAreADiagonalR) {
+  Cov P(4, 4);
+  P << 0.5, 0.1, 0.0, 0.02, 0.1, 0.4, 0.03, 0.0, 0.0, 0.03, 0.2, 0.01, 0.02, 0.0, 0.01, 0.1;
+  MeasurementModel m = full_measurement(4, 0.1, 1);
+  m.sigma = {0.1, 0.2, 0.05, 0.3};
+  const Eigen::Matrix4d R = Eigen::Vector4d(0.01, 0.04, 0.0025, 0.09).asDiagonal();
+  const Eigen::Matrix4d expected = (Eigen::Matrix4d(P).inverse() + R.inverse()).inverse();
+  covariance_update(P, m);
+  EXPECT_LT((P - Cov(expected)).cwiseAbs().maxCoeff(), 1e-14);
+}
+
+// A position-only sensor on the unicycle moving at 0.3 m/s: the periodic Riccati recursion with
+// its H converges (speed and heading are observable through the motion) to a fixed point, and
+// the heading's variance there is larger than with a full sensor of the same sigma.
+TEST(KalmanFilter, SteadyStateWithAPartialHSolvesItsRiccatiEquation) {
+  Scenario sc;
+  sc.model = RobotModel::unicycle;
+  sc.dt_s = 0.03125;
+  sc.sigma_w = 0.01;
+  RobotDynamics dyn(sc);
+  const double x[4] = {1.0, 2.0, 0.3, 0.7};
+  const Cov F = dyn.transition_jacobian(x);
+  MeasurementModel position = full_measurement(4, 0.03, 2);
+  position.measured = {true, true, false, false};
+  position.sigma = {0.03, 0.03, 0.0, 0.0};
+  const Cov P = steady_state_covariance(F, dyn.process_covariance(), position);
+  EXPECT_LT(riccati_residual(P, F, dyn.process_covariance(), position), 1e-14);
+  const Cov full = steady_state_covariance(F, dyn.process_covariance(), 0.03, 2);
+  EXPECT_GT(P(3, 3), 2.0 * full(3, 3));
+  EXPECT_GT(P(2, 2), full(2, 2));
+}
+
 TEST(KalmanFilter, ExactMeasurementWithoutPriorIsTakenAsIs) {
   Cov P = Cov::Zero(2, 2);
   const Cov K = covariance_update(P, 0.0);

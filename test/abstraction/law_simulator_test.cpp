@@ -70,7 +70,8 @@ class LawSimulatorTiming : public ::testing::Test {
         // Odometry every 4 steps, localization every 3; the trigger's thresholds are so loose
         // that it fires at the first localization measurement; the timeout is far away.
         sim_(setup_.dynamics, setup_.collision,
-             SensorTiming{sc_.odometry.sigma, sc_.localization.sigma, kOdometrySteps, kLocalizationSteps}, 100.0,
+             SensorTiming{full_measurement(4, sc_.odometry.sigma, kOdometrySteps),
+                          full_measurement(4, sc_.localization.sigma, kLocalizationSteps)}, 100.0,
              1e9, 1000) {}
 
   // Hand-set law durations and boot, as SimulationSetup's test does.
@@ -168,8 +169,8 @@ TEST_F(LawSimulatorTiming, ClockCarriesAcrossTimeTriggeredLaws) {
 // kept running (it goes on as localized).
 TEST_F(LawSimulatorTiming, TimeoutCountsFromTheLawsStartIncludingItsBoot) {
   const LawSimulator never(setup_.dynamics, setup_.collision,
-                           SensorTiming{sc_.odometry.sigma, sc_.localization.sigma, kOdometrySteps,
-                                        kLocalizationSteps},
+                           SensorTiming{full_measurement(4, sc_.odometry.sigma, kOdometrySteps),
+                                        full_measurement(4, sc_.localization.sigma, kLocalizationSteps)},
                            1e-12, 1e9, 7);
   LawPhase last = setup_.law_phase(1);
   last.booting = true;

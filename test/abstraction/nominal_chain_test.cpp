@@ -62,7 +62,7 @@ TEST(NominalChain, LinearChainMatchesTheEigenbasisClosedForm) {
   const double dt = 0.0125, qw = 0.07 * 0.07 * dt, sigma = 0.03;
   const int L = 8;  // 10 Hz at 80 steps/s
   const int timeout = 4800;
-  ASSERT_EQ(setup.sensors.localization_steps, L);
+  ASSERT_EQ(setup.sensors.localization.period_steps, L);
 
   double f[2], m[2], q_ss[2];
   for (int j = 0; j < 2; ++j) {

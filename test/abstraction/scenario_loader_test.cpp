@@ -4,6 +4,8 @@
 
 #include <filesystem>
 
+#include <yaml-cpp/yaml.h>
+
 #include "common/input_error.h"
 #include "scenario_fixtures.h"
 
@@ -37,6 +39,45 @@ TEST(ScenarioLoader, ReadsTheCovarianceModel) {
   EXPECT_STREQ(covariance_model_name(sc.covariance), "shared");
   EXPECT_EQ(load_scenario_text(scenario_yaml({{"abstraction", "{covariance: per-particle}"}}), "f.yaml").covariance,
             CovarianceModel::per_particle);
+}
+
+// `measures` names components by the model's names, in any order; a sigma list goes with it entry
+// by entry; without `measures` the sensor measures every component with its one sigma.
+TEST(ScenarioLoader, ReadsWhatASensorMeasures) {
+  const Scenario sc = load_scenario_text(
+      scenario_yaml({{"odometry", "{sigma: [0.05, 0.01], rate_hz: 16, measures: [theta, v]}"},
+                     {"localization", "{sigma: 0.03, rate_hz: 16, measures: [x2, x1]}"}}),
+      "f.yaml");
+  EXPECT_EQ(sc.odometry.measures, (std::vector<int>{3, 2}));
+  EXPECT_EQ(sc.odometry.component_sigma, (std::vector<double>{0.05, 0.01}));
+  EXPECT_EQ(sc.localization.measures, (std::vector<int>{1, 0}));
+  EXPECT_TRUE(sc.localization.component_sigma.empty());
+  EXPECT_DOUBLE_EQ(sc.localization.sigma, 0.03);
+  const Scenario plain = load_scenario_text(scenario_yaml(), "f.yaml");
+  EXPECT_TRUE(plain.odometry.measures.empty());
+  EXPECT_TRUE(plain.odometry.component_sigma.empty());
+  // A sigma list without measures lists every component in the model's order.
+  const Scenario listed = load_scenario_text(
+      scenario_yaml({{"odometry", "{sigma: [0.1, 0.2, 0.3, 0.4], rate_hz: 16}"}}), "f.yaml");
+  EXPECT_EQ(listed.odometry.measures, (std::vector<int>{0, 1, 2, 3}));
+  EXPECT_EQ(listed.odometry.component_sigma, (std::vector<double>{0.1, 0.2, 0.3, 0.4}));
+}
+
+// The one-sensor parser other sections reuse: the path it is given names the fields.
+TEST(ScenarioLoader, LoadSensorNamesItsOwnPath) {
+  const YAML::Node node = YAML::Load("{sigma: 0.5, rate_hz: 2, measures: [x1, x2]}");
+  const Sensor s = load_sensor(node, "modules[0].sensors[1]", RobotModel::rover, "m.yaml");
+  EXPECT_EQ(s.measures, (std::vector<int>{0, 1}));
+  EXPECT_DOUBLE_EQ(s.sigma, 0.5);
+  EXPECT_DOUBLE_EQ(s.rate_hz, 2.0);
+  try {
+    load_sensor(YAML::Load("{sigma: 0.5, rate_hz: 2, measures: [x3]}"), "modules[0].sensors[1]", RobotModel::rover,
+                "m.yaml");
+    FAIL() << "accepted x3";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "modules[0].sensors[1].measures[0]");
+    EXPECT_NE(std::string(e.what()).find("(model rover)"), std::string::npos) << e.what();
+  }
 }
 
 TEST(ScenarioLoader, LoadsEveryShippedScenario) {
@@ -104,6 +145,26 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"unknown_top_key", {{"extra", "particle: 3\n"}}, "particle", "unknown key", 0},
         BadCase{"rover_block_on_unicycle", {{"extra", "rover: {max_speed_mps: 1}\n"}}, "rover", "only allowed with model: rover", 0},
         BadCase{"missing_power", {{"power", "{}"}}, "power.base_w", "missing", 0},
+        // measures / sigma lists (sensor lines: odometry 7, localization 8)
+        BadCase{"measures_unknown_component", {{"odometry", "{sigma: 0.2, rate_hz: 16, measures: [x1, y]}"}},
+                "sensors.odometry.measures[1]", "unknown state component 'y'; expected one of x1, x2, v, theta (model unicycle)", 7},
+        BadCase{"measures_unicycle_name_on_linear", {{"model", "linear2d"}, {"initial_state", "[1.0, 1.0]"},
+                                                     {"localization", "{sigma: 0.03, rate_hz: 16, measures: [x1, theta]}"}},
+                "sensors.localization.measures[1]", "expected one of x1, x2 (model linear2d)", 8},
+        BadCase{"measures_duplicate", {{"localization", "{sigma: 0.03, rate_hz: 16, measures: [x1, x2, x1]}"}},
+                "sensors.localization.measures[2]", "x1 is listed twice", 8},
+        BadCase{"measures_empty", {{"odometry", "{sigma: 0.2, rate_hz: 16, measures: []}"}},
+                "sensors.odometry.measures", "expected a non-empty list of state components from x1, x2, v, theta", 7},
+        BadCase{"measures_not_a_list", {{"odometry", "{sigma: 0.2, rate_hz: 16, measures: x1}"}},
+                "sensors.odometry.measures", "non-empty list", 7},
+        BadCase{"sigma_list_too_short", {{"odometry", "{sigma: [0.2], rate_hz: 16, measures: [v, theta]}"}},
+                "sensors.odometry.sigma", "a list of 1 values for the 2 measured components [v, theta]; expected one positive number per entry of sensors.odometry.measures", 7},
+        BadCase{"sigma_list_without_measures", {{"localization", "{sigma: [0.1, 0.1], rate_hz: 16}"}},
+                "sensors.localization.sigma", "the model's components x1, x2, v, theta", 8},
+        BadCase{"sigma_list_entry_negative", {{"odometry", "{sigma: [0.2, -0.1], rate_hz: 16, measures: [v, theta]}"}},
+                "sensors.odometry.sigma[1]", "positive", 7},
+        BadCase{"sensor_typo_measure", {{"odometry", "{sigma: 0.2, rate_hz: 16, measure: [v]}"}},
+                "sensors.odometry.measure", "unknown key; expected one of: sigma, rate_hz, measures", 7},
         BadCase{"syntax_error", {{"waypoints", "[[2.0, 1.6], [3.0, 2.4"}}, "", "YAML syntax error", 0}),
     [](const ::testing::TestParamInfo<BadCase>& info) { return info.param.name; });
 
