@@ -283,6 +283,36 @@ TEST(CovarianceLanes, TriggerNeedsBothConditionsAndARunningLane) {
   EXPECT_EQ(std::vector<unsigned char>(stop), (std::vector<unsigned char>{1, 0, 0, 0}));
 }
 
+// A position-only localization compares only the position block: a lane far off Q in its heading
+// variance triggers, one off by 2e-4 in the position covariance does not.
+TEST(CovarianceLanes, TriggerComparesOnlyTheMeasuredBlock) {
+  const Cov q = 1e-3 * Cov::Identity(4, 4);
+  RandomLanes L(3, 4);
+  for (std::size_t l = 0; l < 3; ++l) L.set(l, q);
+  L.xh[0] = {1.0, 1.0, 1.0};
+  L.xh[1] = {1.0, 1.0, 1.0};
+  Cov heading = q;
+  heading(3, 3) = 0.5;
+  heading(0, 3) = heading(3, 0) = 0.01;
+  L.set(0, heading);
+  Cov position = q;
+  position(0, 1) = position(1, 0) = 2e-4;
+  L.set(1, position);
+  MeasurementModel gnss = full_measurement(4, 0.03, 1);
+  gnss.measured = {true, true, false, false};
+  std::vector<unsigned char> stop(3, 7);
+  auto p = L.ptrs();
+  EXPECT_EQ(trigger_lanes(3, L.xh[0].data(), L.xh[1].data(), p.data(), L.run.data(), q, gnss, 1e-4, 1.0, 1.0,
+                          0.05 * 0.05, stop.data()),
+            2u);
+  EXPECT_EQ(stop, (std::vector<unsigned char>{1, 0, 1}));
+  // Measuring everything, the heading's deviation blocks lane 0.
+  EXPECT_EQ(trigger_lanes(3, L.xh[0].data(), L.xh[1].data(), p.data(), L.run.data(), q, full_measurement(4, 0.03, 1),
+                          1e-4, 1.0, 1.0, 0.05 * 0.05, stop.data()),
+            1u);
+  EXPECT_EQ(stop, (std::vector<unsigned char>{0, 0, 1}));
+}
+
 // Both conditions are strict (docs/semantics.md): a squared distance equal to eps_mean^2 or a
 // deviation equal to eps_var does not fire. Every number here is exact in binary: the waypoint
 // (1, 1), eps_mean = 0.5 (eps2 = 0.25), eps_var = 0.25, Q = 0.
