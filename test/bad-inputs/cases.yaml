@@ -530,3 +530,11 @@
   args: [sweep, '{case}/sweep.yaml', -o, '{out}', -q]
   exit: 2
   stderr: [sweep.yaml, ':1:', field 'base', no-such-scenario.yaml, is not a file]
+- name: yaml-sensor-measures-unknown
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [scenario.yaml, ':8:', 'sensors.odometry.measures[1]', "unknown state component 'heading'", 'x1, x2, v, theta']
+- name: yaml-localization-measures-no-position
+  args: [abstract, '{case}/scenario.yaml', -o, '{out}', -q]
+  exit: 2
+  stderr: [scenario.yaml, sensors.localization.measures, waypoint 1, 'expected x1, x2 added to sensors.localization.measures']
