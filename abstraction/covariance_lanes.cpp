@@ -260,6 +260,34 @@ void update_covariance_lanes(std::size_t n, double* const* xh, const double* con
     update_partial(n, xh, x, z, p, run, m);
 }
 
+namespace {
+
+// trigger_lanes' pass over the lanes; kBlock: compare only the entries marked in `compared` (a
+// loop of its own, so that the comparison of every entry stays as it was).
+template <bool kBlock>
+std::size_t trigger_pass(std::size_t n, const double* __restrict xh0, const double* __restrict xh1, CovLanes p,
+                         const double* __restrict run, const double (&q)[kCovEntries],
+                         const bool (&compared)[kCovEntries], double eps_var, double wx, double wy, double eps2,
+                         unsigned char* __restrict stop) {
+  std::size_t stopped = 0;
+  for (std::size_t l = 0; l < n; ++l) {
+    stop[l] = 0;
+    if (run[l] == 0.0) continue;
+    const double ex = xh0[l] - wx, ey = xh1[l] - wy;
+    if (ex * ex + ey * ey >= eps2) continue;
+    double dev = 0.0;
+    for (int k = 0; k < kCovEntries; ++k)
+      if (!kBlock || compared[k]) dev = std::max(dev, std::abs(static_cast<double>(p[k][l]) - q[k]));
+    if (dev < eps_var) {
+      stop[l] = 1;
+      ++stopped;
+    }
+  }
+  return stopped;
+}
+
+}  // namespace
+
 std::size_t trigger_lanes(std::size_t n, const double* __restrict xh0, const double* __restrict xh1,
                           CovLanes p, const double* __restrict run, const Cov& q_target,
                           const MeasurementModel& loc, double eps_var, double wx, double wy, double eps2,
@@ -273,21 +301,10 @@ std::size_t trigger_lanes(std::size_t n, const double* __restrict xh0, const dou
       const bool cm = c >= loc.dim || loc.measured[static_cast<std::size_t>(c)];
       compared[cov_entry(r, c)] = rm && cm;
     }
-  std::size_t stopped = 0;
-  for (std::size_t l = 0; l < n; ++l) {
-    stop[l] = 0;
-    if (run[l] == 0.0) continue;
-    const double ex = xh0[l] - wx, ey = xh1[l] - wy;
-    if (ex * ex + ey * ey >= eps2) continue;
-    double dev = 0.0;
-    for (int k = 0; k < kCovEntries; ++k)
-      if (compared[k]) dev = std::max(dev, std::abs(static_cast<double>(p[k][l]) - q[k]));
-    if (dev < eps_var) {
-      stop[l] = 1;
-      ++stopped;
-    }
-  }
-  return stopped;
+  bool every_entry = true;
+  for (int k = 0; k < kCovEntries; ++k) every_entry = every_entry && compared[k];
+  return every_entry ? trigger_pass<false>(n, xh0, xh1, p, run, q, compared, eps_var, wx, wy, eps2, stop)
+                     : trigger_pass<true>(n, xh0, xh1, p, run, q, compared, eps_var, wx, wy, eps2, stop);
 }
 
 }  // namespace TRADEOFF_KERNEL_NS

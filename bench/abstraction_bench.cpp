@@ -1,7 +1,8 @@
 // Benchmarks of the abstraction: the particle kernel's particle-steps per second for each model,
 // on a time-triggered law and on a triggered one, and the MDP build time of every shipped
 // scenario at N = 1,000 and N = 10,000 particles.
-// Run: build/bench/abstraction_bench [--benchmark_filter=kernel/]  (kernel/*/auto/: what runs here)
+// Run: build/bench/abstraction_bench [--benchmark_filter=kernel/]  (kernel/*/auto/: what runs here;
+// kernel_partial/: the same laws with sensors that measure part of the state)
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
@@ -27,7 +28,7 @@ std::string scenario_path(const std::string& name) {
 // most of an abstraction's particle-steps run (several times a time-triggered law's length,
 // particles stopping one by one).
 void kernel_law(benchmark::State& state, const std::string& scenario, bool per_particle_covariance,
-                const std::string& isa, bool triggered) {
+                const std::string& isa, bool triggered, bool partial = false) {
   if (isa != "auto") {
     bool runs = false;
     for (KernelIsa k : available_kernel_isas()) runs = runs || isa == kernel_isa_name(k);
@@ -37,7 +38,11 @@ void kernel_law(benchmark::State& state, const std::string& scenario, bool per_p
     }
   }
   setenv("TRADEOFF_KERNEL_ISA", isa.c_str(), 1);
-  const Scenario sc = load_scenario(scenario_path(scenario));
+  Scenario sc = load_scenario(scenario_path(scenario));
+  if (partial) {  // wheel odometry and compass, and a position fix: the filter's partial-H path
+    sc.odometry.measures = {2, 3};
+    sc.localization.measures = {0, 1};
+  }
   const SimulationSetup setup(sc);
   unsetenv("TRADEOFF_KERNEL_ISA");
   state.SetLabel(kernel_isa_name(setup.simulator.kernel_isa()));
@@ -77,6 +82,11 @@ void kernel_triggered(benchmark::State& state, const std::string& scenario, cons
   kernel_law(state, scenario, true, isa, true);
 }
 
+// The same laws with odometry measuring [v, theta] and localization [x1, x2] (partial H).
+void kernel_partial(benchmark::State& state, const std::string& scenario, bool triggered) {
+  kernel_law(state, scenario, true, "auto", triggered, true);
+}
+
 void build(benchmark::State& state, const std::string& scenario) {
   if (!std::filesystem::exists(scenario_path(scenario))) {
     state.SkipWithError("scenario not shipped");
@@ -114,6 +124,10 @@ BENCHMARK_CAPTURE(kernel, linear2d/auto, std::string("hardware-ipc"), false, std
 BENCHMARK_CAPTURE(kernel_triggered, unicycle_on_law/auto, std::string("unicycle-winding"), std::string("auto"))
     ->Arg(10000)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(kernel_triggered, rover_on_law/auto, std::string("rover"), std::string("auto"))
+    ->Arg(10000)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(kernel_partial, unicycle_per_particle_partial_h/auto, std::string("tiny"), false)
+    ->Arg(10000)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(kernel_partial, unicycle_on_law_partial_h/auto, std::string("unicycle-winding"), true)
     ->Arg(10000)->Unit(benchmark::kMillisecond);
 TRADEOFF_KERNEL_BENCH(generic);
 TRADEOFF_KERNEL_BENCH(avx2);
