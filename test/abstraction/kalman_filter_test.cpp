@@ -130,6 +130,28 @@ TEST(KalmanFilter, SteadyStateWithAPartialHSolvesItsRiccatiEquation) {
   EXPECT_GT(P(2, 2), full(2, 2));
 }
 
+// At rest (v = 0) a position fix tells nothing about the heading: its variance grows by
+// sigma_w^2 dt per step forever, so the recursion has no fixed point there (what the nominal
+// chain refuses), while the position block still converges.
+TEST(KalmanFilter, PositionOnlySensorAtRestLeavesTheHeadingUnobservable) {
+  Scenario sc;
+  sc.model = RobotModel::unicycle;
+  sc.dt_s = 0.03125;
+  sc.sigma_w = 0.01;
+  RobotDynamics dyn(sc);
+  const double x[4] = {1.0, 2.0, 0.0, 0.7};
+  const Cov F = dyn.transition_jacobian(x);
+  MeasurementModel position = full_measurement(4, 0.03, 2);
+  position.measured = {true, true, false, false};
+  position.sigma = {0.03, 0.03, 0.0, 0.0};
+  const Cov P = steady_state_covariance(F, dyn.process_covariance(), position);
+  const Cov change = riccati_change(P, F, dyn.process_covariance(), position);
+  const double q = sc.sigma_w * sc.sigma_w * sc.dt_s;
+  EXPECT_NEAR(change(3, 3), 2 * q, 1e-12);  // one period of two steps of pure random walk
+  EXPECT_LT(std::abs(change(0, 0)), 1e-15);
+  EXPECT_LT(std::abs(change(1, 1)), 1e-15);
+}
+
 TEST(KalmanFilter, ExactMeasurementWithoutPriorIsTakenAsIs) {
   Cov P = Cov::Zero(2, 2);
   const Cov K = covariance_update(P, 0.0);
