@@ -32,6 +32,6 @@ struct NominalChain {
 // Throws InputError (field = waypoints[k]) when a law never reaches its waypoint or never
 // triggers within the timeout.
 NominalChain compute_nominal_chain(const Scenario& scenario, const RobotDynamics& dynamics,
-                                   const SensorTiming& sensors);
+                                   const SensorTiming& sensors, int module = 0);
 
 }  // namespace tradeoff

@@ -12,6 +12,7 @@
 
 #include "abstraction/collision_map.h"
 #include "abstraction/geometry.h"
+#include "abstraction/measurement_model.h"
 #include "abstraction/simulation_setup.h"
 #include "abstraction/triangular_mdp.h"
 #include "common/input_error.h"
@@ -204,36 +205,79 @@ class Loader {
     if (mod.boot_energy_j > 1e8) fail(node["boot_energy_j"], path + ".boot_energy_j", "expected at most 10^8 J");
   }
 
-  // The sensors of one module as one measurement: they measure at the same steps, and two
-  // independent measurements of a component with sigma a and b are one of sigma
-  // (a^-2 + b^-2)^-1/2 for the Kalman filter (the information adds up).
-  Sensor fused_sensor(const std::vector<Sensor>& parts, const YAML::Node& node, const std::string& field,
-                      const std::vector<std::string>& names) const {
-    Sensor fused = parts.front();
-    if (parts.size() == 1) return fused;
-    double information = 0.0;
-    for (std::size_t k = 0; k < parts.size(); ++k) {
-      if (parts[k].rate_hz != parts[0].rate_hz)
-        fail(node, field,
-             "the sensors of one module must measure at the same rate; " + names[0] + " has " +
-                 fmt_number(parts[0].rate_hz) + " Hz and " + names[k] + " " + fmt_number(parts[k].rate_hz) +
-                 " Hz (expected one rate_hz, or separate modules)");
-      information += 1.0 / (parts[k].sigma * parts[k].sigma);
+  // The sensors of one module as one measurement (fuse_measurement_models: they measure at
+  // the same steps, and the information of two measurements of one component adds up), written
+  // back as a Sensor: every component one std is the plain form, which keeps the kernel's path.
+  // `node`: the module's list of sensors, whose line a refusal carries.
+  Sensor fused_sensor(const std::vector<Sensor>& parts, const std::vector<std::string>& fields, RobotModel model,
+                      double dt_s, const YAML::Node& node) const {
+    if (parts.size() == 1) return parts.front();
+    std::vector<MeasurementModel> models;
+    for (const Sensor& p : parts) models.push_back(measurement_model(p, model, period_steps(p.rate_hz, dt_s)));
+    MeasurementModel m;
+    try {
+      m = fuse_measurement_models(models, fields, source_);
+    } catch (const InputError& e) {
+      fail(node, e.field(), e.problem());
     }
-    fused.sigma = 1.0 / std::sqrt(information);
+    Sensor fused;
+    fused.rate_hz = parts.front().rate_hz;
+    for (int k = 0; k < m.dim; ++k)
+      if (m.measures(k)) {
+        fused.measures.push_back(k);
+        fused.component_sigma.push_back(m.sigma[static_cast<std::size_t>(k)]);
+      }
+    fused.sigma = fused.component_sigma.front();
+    if (m.is_full_uniform()) {
+      fused.measures.clear();
+      fused.component_sigma.clear();
+    }
     return fused;
   }
 
-  static std::string fmt_number(double v) {
-    std::ostringstream out;
-    out << v;
-    return out.str();
-  }
-
-  Sensor sensor(const YAML::Node& v, const std::string& path) const {
-    check_keys(v, path, {"sigma", "rate_hz"});
-    return Sensor{positive(required(v, path, "sigma"), path + ".sigma"),
-                  positive(required(v, path, "rate_hz"), path + ".rate_hz")};
+  // One sensor mapping {sigma, rate_hz, measures} of a `model` robot (docs/scenario-format.md).
+  Sensor sensor(const YAML::Node& v, const std::string& path, RobotModel model) const {
+    check_keys(v, path, {"sigma", "rate_hz", "measures"});
+    const std::vector<std::string>& names = state_component_names(model);
+    const std::string expected_names = component_list_text(model) + " (model " + robot_model_name(model) + ")";
+    Sensor s;
+    if (const YAML::Node m = v["measures"]; m.IsDefined()) {
+      if (!m.IsSequence() || m.size() == 0)
+        fail(m, path + ".measures", "expected a non-empty list of state components from " + expected_names);
+      for (std::size_t e = 0; e < m.size(); ++e) {
+        const std::string field = path + ".measures[" + std::to_string(e) + "]";
+        const std::string text = m[e].IsScalar() ? m[e].Scalar() : std::string();
+        const auto it = std::find(names.begin(), names.end(), text);
+        if (it == names.end())
+          fail(m[e], field, "unknown state component '" + one_line_text(text) + "'; expected one of " + expected_names);
+        const int k = static_cast<int>(it - names.begin());
+        if (std::find(s.measures.begin(), s.measures.end(), k) != s.measures.end())
+          fail(m[e], field, text + " is listed twice; expected each of " + expected_names + " at most once");
+        s.measures.push_back(k);
+      }
+    }
+    const YAML::Node sigma = required(v, path, "sigma");
+    if (sigma.IsSequence()) {
+      // A list gives one std per measured component, in the order of `measures` (all
+      // components in the model's order when `measures` is left out).
+      if (s.measures.empty())
+        for (int k = 0; k < static_cast<int>(names.size()); ++k) s.measures.push_back(k);
+      std::string listed;
+      for (int k : s.measures) listed += (listed.empty() ? "" : ", ") + names[static_cast<std::size_t>(k)];
+      if (sigma.size() != s.measures.size())
+        fail(sigma, path + ".sigma",
+             "a list of " + std::to_string(sigma.size()) + " values for the " + std::to_string(s.measures.size()) +
+                 " measured components [" + listed + "]; expected one positive number per entry of " +
+                 (v["measures"].IsDefined() ? path + ".measures" : "the model's components " + expected_names) +
+                 ", or one number for all");
+      for (std::size_t e = 0; e < sigma.size(); ++e)
+        s.component_sigma.push_back(positive(sigma[e], path + ".sigma[" + std::to_string(e) + "]"));
+      s.sigma = s.component_sigma.front();
+    } else {
+      s.sigma = positive(sigma, path + ".sigma");
+    }
+    s.rate_hz = positive(required(v, path, "rate_hz"), path + ".rate_hz");
+    return s;
   }
 
   Scenario load(const YAML::Node& root) const;
@@ -277,7 +321,7 @@ Scenario Loader::load(const YAML::Node& root) const {
     const std::string key = kv.first.as<std::string>();
     if (!is_module_name(key))
       fail(kv.first, "sensors." + key, "expected a sensor name: a letter, then letters, digits or _");
-    named_sensors.emplace_back(key, sensor(kv.second, "sensors." + key));
+    named_sensors.emplace_back(key, sensor(kv.second, "sensors." + key, sc.model));
     sensor_nodes.push_back(kv.first);
   }
   required(sensors, "sensors", "odometry");
@@ -411,7 +455,9 @@ Scenario Loader::load(const YAML::Node& root) const {
         mod.sensor_names.push_back(sensor_name);
         parts.push_back(it->second);
       }
-      mod.sensor = fused_sensor(parts, used, path + ".sensors", mod.sensor_names);
+      std::vector<std::string> fields;
+      for (const std::string& name : mod.sensor_names) fields.push_back("sensors." + name);
+      mod.sensor = fused_sensor(parts, fields, sc.model, sc.dt_s, used);
       module_costs(node, path, mod);
       sc.modules.push_back(std::move(mod));
     }
@@ -590,6 +636,14 @@ Scenario load_scenario_text(const std::string& text, const std::string& source_n
 }
 
 std::string scenario_fingerprint(const std::string& bytes) { return fingerprint(bytes); }
+
+Sensor load_sensor(const YAML::Node& node, const std::string& path, RobotModel model, const std::string& source_name) {
+  try {
+    return Loader(source_name).sensor(node, path, model);
+  } catch (const YAML::Exception& e) {
+    throw InputError(source_name, e.mark.line >= 0 ? e.mark.line + 1 : 0, path, "unexpected YAML structure: " + e.msg);
+  }
+}
 
 Scenario load_scenario(const std::string& path) {
   std::error_code ec;

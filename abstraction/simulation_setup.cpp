@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "abstraction/measurement_model.h"
+
 namespace tradeoff {
 
 int period_steps(double rate_hz, double dt_s) {
@@ -17,8 +19,8 @@ double robot_radius_m(const Scenario& sc) {
 namespace {
 
 SensorTiming module_timing(const Scenario& sc, const LocalizationModule& m) {
-  return SensorTiming{sc.odometry.sigma, m.sensor.sigma, period_steps(sc.odometry.rate_hz, sc.dt_s),
-                      period_steps(m.sensor.rate_hz, sc.dt_s)};
+  return SensorTiming{measurement_model(sc.odometry, sc.model, period_steps(sc.odometry.rate_hz, sc.dt_s)),
+                      measurement_model(m.sensor, sc.model, period_steps(m.sensor.rate_hz, sc.dt_s))};
 }
 
 int timeout_steps(const Scenario& sc) { return static_cast<int>(std::lround(sc.controller.timeout_s / sc.dt_s)); }
@@ -39,10 +41,11 @@ SimulationSetup::SimulationSetup(const Scenario& sc)
     module_boot_steps_.push_back(static_cast<int>(std::lround(sc.module(m).boot_time_s / sc.dt_s)));
   }
   // After the sensors vector is complete: each simulator keeps a copy of its timing.
-  for (const SensorTiming& t : module_sensors_) {
+  for (std::size_t k = 0; k < module_sensors_.size(); ++k) {
+    const SensorTiming& t = module_sensors_[k];
     module_simulators_.push_back(std::make_unique<LawSimulator>(dynamics, collision, t, sc.controller.eps_mean_m,
                                                                 sc.controller.eps_var, timeout_steps(sc)));
-    module_chains_.push_back(compute_nominal_chain(sc, dynamics, t));
+    module_chains_.push_back(compute_nominal_chain(sc, dynamics, t, static_cast<int>(k) + 1));
   }
 }
 

@@ -76,6 +76,25 @@ TEST(LocalizationModules, LoaderReadsAListOfNamedModules) {
   EXPECT_DOUBLE_EQ(one.module(0).sensor.sigma, 0.03);
 }
 
+// A position fix fused with wheel odometry: every component measured, each by its own sensor
+// (both measure theta: their information adds).
+TEST(LocalizationModules, SensorsOfAModuleFusePerComponent) {
+  const Scenario sc = load_scenario_text(
+      with_modules("{odometry: {sigma: [0.05, 0.02], rate_hz: 16, measures: [v, theta]}, gnss: {sigma: 0.3, rate_hz: 16,"
+                   " measures: [x1, x2]}, lidar: {sigma: [0.02, 0.02, 0.01], rate_hz: 16, measures: [x1, x2, theta]}}",
+                   "[{name: gnss, sensors: [gnss, odometry], boot_time_s: 2, boot_energy_j: 4, on_power_w: 1.5},"
+                   " {name: lidar, sensors: [lidar, odometry], boot_time_s: 5, boot_energy_j: 40, on_power_w: 9}]"),
+      "s.yaml");
+  const Sensor& g = sc.module(0).sensor;
+  EXPECT_EQ(g.measures, (std::vector<int>{0, 1, 2, 3}));
+  EXPECT_EQ(g.component_sigma, (std::vector<double>{0.3, 0.3, 0.05, 0.02}));
+  const Sensor& l = sc.module(1).sensor;
+  EXPECT_EQ(l.measures, (std::vector<int>{0, 1, 2, 3}));
+  ASSERT_EQ(l.component_sigma.size(), 4u);
+  EXPECT_DOUBLE_EQ(l.component_sigma[2], 0.05);
+  EXPECT_NEAR(l.component_sigma[3], 1.0 / std::sqrt(1.0 / 0.0001 + 1.0 / 0.0004), 1e-15);
+}
+
 TEST(LocalizationModules, LoaderRefusesWhatCannotBeMeant) {
   const std::string one = "{name: a, sensors: [localization], boot_time_s: 5, boot_energy_j: 40, on_power_w: 8}";
   struct Case {
@@ -96,7 +115,7 @@ TEST(LocalizationModules, LoaderRefusesWhatCannotBeMeant) {
       {with_modules("{odometry: {sigma: 0.2, rate_hz: 16}, localization: {sigma: 0.03, rate_hz: 16}, gnss: {sigma: 1, "
                     "rate_hz: 4}}",
                     "[{name: a, sensors: [localization, gnss], boot_time_s: 5, boot_energy_j: 40, on_power_w: 8}]"),
-       "localization_modules[0].sensors", "the same rate"},
+       "sensors.gnss", "only sensors of the same period fuse into one measurement"},
       {with_modules(kSensors, "[{name: a, sensors: [localization], boot_time_s: 5, on_power_w: 8}]"),
        "localization_modules[0].boot_energy_j", "missing"},
       {with_modules(kSensors, "[{name: a, sensors: [localization], boot_time_s: 5, boot_energy_j: 4, on_power_w: 8, "
