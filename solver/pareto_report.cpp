@@ -73,14 +73,16 @@ ordered_json schedule_json(const TriangularMdp& mdp, const std::vector<std::uint
     for (std::uint8_t c : choice) j.push_back(c);
     return j;
   }
-  // Row i lists the actions at s_i^0 .. s_i^i.
+  // Row i lists the actions at s_i^0 .. s_i^i; with several modules at s_i^0, then s_i^{j,m}
+  // for j = 1..i and every module m (the MDP's state order), as action labels ("on:lidar").
   ordered_json rows = ordered_json::array();
   for (int i = 0; i <= mdp.waypoints(); ++i) {
     ordered_json row = ordered_json::array();
-    for (int j = 0; j <= i; ++j) {
-      const StateId s = mdp.decision_state(i, j);
-      row.push_back(action_name(mdp.state(s).choices[choice[s]].action));
-    }
+    for (int j = 0; j <= i; ++j)
+      for (int m = 0; m < (j == 0 ? 1 : mdp.modules()); ++m) {
+        const StateId s = mdp.decision_state(i, j, m);
+        row.push_back(mdp.action_label(mdp.state(s).choices[choice[s]]));
+      }
     rows.push_back(std::move(row));
   }
   return rows;
@@ -115,7 +117,9 @@ ParetoReport make_pareto_report(const TriangularMdp& mdp, ParetoFront front, dou
     r.robust = rs;
   }
   if (mdp.is_triangular()) {
-    r.sigma_on = reference(mdp, front, "sigma_on", sigma_on_choices(mdp), im);
+    r.sigma_on = reference(mdp, front, sigma_on_name(mdp, 0), sigma_on_choices(mdp, 0), im);
+    for (int m = 1; m < mdp.modules(); ++m)
+      r.more_sigma_on.push_back(reference(mdp, front, sigma_on_name(mdp, m), sigma_on_choices(mdp, m), im));
     r.sigma_off = reference(mdp, front, "sigma_off", sigma_off_choices(mdp), im);
   }
   r.front = std::move(front);
@@ -136,8 +140,16 @@ ParetoReport make_pareto_report(const TriangularMdp& mdp, ParetoFront front, dou
     for (ParetoVertex& v : r.front.vertices) v.gap = pruned_mass(mdp, v.choice);
     for (auto* ref : {&r.sigma_on, &r.sigma_off})
       if (*ref) (*ref)->gap = pruned_mass(mdp, (*ref)->choice);
+    for (ReferencePoint& ref : r.more_sigma_on) ref.gap = pruned_mass(mdp, ref.choice);
   }
   return r;
+}
+
+std::vector<const ReferencePoint*> all_sigma_on(const ParetoReport& report) {
+  std::vector<const ReferencePoint*> out;
+  if (report.sigma_on) out.push_back(&*report.sigma_on);
+  for (const ReferencePoint& r : report.more_sigma_on) out.push_back(&r);
+  return out;
 }
 
 std::string plain_decimal(double v, int significant) {
@@ -160,21 +172,24 @@ std::string pareto_table(const ParetoReport& report, double min_p_targ) {
   const Objective fourth = fourth_column(f);
   const std::string fourth_head = fourth == Objective::e_duration ? "E_duration[s]" : "E_energy_loc[J]";
   std::string out;
+  const std::vector<const ReferencePoint*> ons = all_sigma_on(report);
+  std::size_t name_width = 12;  // "sigma_on:NAME" may be wider
+  for (const ReferencePoint* r : ons) name_width = std::max(name_width, r->name.size());
   // "+-" columns: the prediction's standard error (docs/uncertainty.md), "-" where unknown.
-  out += fmt::format("{:<12} {:>10} {:>9} {:>10} {:>9} {:>14} {:>9} {:>16} {:>9} {:>9}  {}\n", "schedule", "P_targ",
+  out += fmt::format("{:<{}} {:>10} {:>9} {:>10} {:>9} {:>14} {:>9} {:>16} {:>9} {:>9}  {}\n", "schedule", name_width, "P_targ",
                      "+-", "P_coll", "+-", "E_energy[J]", "+-", fourth_head, "saved_E%", "saved_4%", "note");
   const ObjectiveValues* on = report.sigma_on ? &report.sigma_on->values : nullptr;
   auto pm = [](double se, int decimals) { return std::isfinite(se) ? fmt::format("{:.{}f}", se, decimals) : "-"; };
   auto row = [&](const std::string& name, const ObjectiveValues& v, const ObjectiveValues& se,
                  const std::string& note) {
-    out += fmt::format("{:<12} {:>10.6f} {:>9} {:>10.6f} {:>9} {:>14.3f} {:>9} {:>16.3f} {:>9} {:>9}  {}\n", name,
-                       v.p_targ, pm(se.p_targ, 6), v.p_coll, pm(se.p_coll, 6), v.energy_j, pm(se.energy_j, 3),
+    out += fmt::format("{:<{}} {:>10.6f} {:>9} {:>10.6f} {:>9} {:>14.3f} {:>9} {:>16.3f} {:>9} {:>9}  {}\n", name,
+                       name_width, v.p_targ, pm(se.p_targ, 6), v.p_coll, pm(se.p_coll, 6), v.energy_j, pm(se.energy_j, 3),
                        v.get(fourth), on ? saved_percent(v.energy_j, on->energy_j) : "-",
                        on ? saved_percent(v.get(fourth), on->get(fourth)) : "-", note);
   };
-  if (report.sigma_on) {
-    const ReferencePoint& r = *report.sigma_on;
-    row("sigma_on", r.values, r.standard_error,
+  for (const ReferencePoint* on_ref : ons) {
+    const ReferencePoint& r = *on_ref;
+    row(r.name, r.values, r.standard_error,
         r.vertex >= 0 ? fmt::format("vertex {}", r.vertex + 1)
                       : (r.pareto_optimal ? "Pareto optimal, not a vertex" : "dominated"));
   }
@@ -184,7 +199,8 @@ std::string pareto_table(const ParetoReport& report, double min_p_targ) {
     ++shown;
     std::string note;
     if (report.sigma_off && report.sigma_off->vertex == static_cast<int>(v)) note += "sigma_off ";
-    if (report.sigma_on && report.sigma_on->vertex == static_cast<int>(v)) note += "sigma_on ";
+    for (const ReferencePoint* r : ons)
+      if (r->vertex == static_cast<int>(v)) note += r->name + " ";
     row(fmt::format("vertex {}", v + 1), f.vertices[v].values, f.vertices[v].standard_error, note);
   }
   out += fmt::format("{} Pareto vertices", f.vertices.size());
@@ -196,8 +212,13 @@ std::string pareto_table(const ParetoReport& report, double min_p_targ) {
     if (r.vertex >= 0) return fmt::format("Pareto optimal (vertex {})", r.vertex + 1);
     return std::string(r.pareto_optimal ? "Pareto optimal, not a vertex" : "dominated");
   };
-  if (report.sigma_on && report.sigma_off)
-    out += fmt::format("sigma_on: {}; sigma_off: {}\n", status(*report.sigma_on), status(*report.sigma_off));
+  if (report.sigma_on && report.sigma_off) {
+    for (const ReferencePoint* r : ons) out += fmt::format("{}: {}; ", r->name, status(*r));
+    out += fmt::format("sigma_off: {}\n", status(*report.sigma_off));
+  }
+  if (!report.more_sigma_on.empty())
+    out += fmt::format("saved_E% and saved_4% are relative to {}, the first module's sigma_on\n",
+                       report.sigma_on->name);
   if (const auto& w = report.window) {
     double most = 0.0;
     for (const ParetoVertex& v : f.vertices) most = std::max(most, v.gap);
@@ -292,6 +313,13 @@ void write_pareto_json(const ParetoReport& report, const TriangularMdp& mdp, std
     }
     j["is_sigma_off"] = report.sigma_off && report.sigma_off->vertex == static_cast<int>(v);
     j["is_sigma_on"] = report.sigma_on && report.sigma_on->vertex == static_cast<int>(v);
+    if (!report.more_sigma_on.empty()) {  // which modules' sigma_on this vertex is
+      ordered_json of = ordered_json::array();
+      for (int m = 0; m < mdp.modules(); ++m)
+        if (all_sigma_on(report)[static_cast<std::size_t>(m)]->vertex == static_cast<int>(v))
+          of.push_back(mdp.module_names()[static_cast<std::size_t>(m)]);
+      j["sigma_on_of"] = std::move(of);
+    }
     j["schedule"] = schedule_json(mdp, f.vertices[v].choice);
     vertices.push_back(std::move(j));
   }
@@ -299,6 +327,21 @@ void write_pareto_json(const ParetoReport& report, const TriangularMdp& mdp, std
   const bool bounded = report.window.has_value();
   root["sigma_on"] = report.sigma_on ? reference_json(mdp, *report.sigma_on, bounded) : ordered_json(nullptr);
   root["sigma_off"] = report.sigma_off ? reference_json(mdp, *report.sigma_off, bounded) : ordered_json(nullptr);
+  if (!report.more_sigma_on.empty()) {
+    // Every module's sigma_on; "sigma_on" above is the first module's, the percentages' reference.
+    ordered_json by_module = ordered_json::array();
+    const std::vector<const ReferencePoint*> ons = all_sigma_on(report);
+    for (std::size_t m = 0; m < ons.size(); ++m) {
+      ordered_json j;
+      j["module"] = mdp.module_names().at(m);
+      j["name"] = ons[m]->name;
+      j.update(reference_json(mdp, *ons[m], bounded));
+      by_module.push_back(std::move(j));
+    }
+    root["modules"] = mdp.module_names();
+    root["sigma_on_reference"] = report.sigma_on->name;
+    root["sigma_on_by_module"] = std::move(by_module);
+  }
   out << root.dump(1) << '\n';
 }
 

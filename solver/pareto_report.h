@@ -1,6 +1,6 @@
 // What `tradeoff pareto` reports about a front: the vertices plus the paper's reference
 // schedules sigma_on / sigma_off (their values, whether they are Pareto optimal, which vertex
-// they are), and the writers of the paper-style table, OUT/pareto.csv and OUT/pareto.json
+// they are; one sigma_on per localization module when there are several), and the writers of the paper-style table, OUT/pareto.csv and OUT/pareto.json
 // (formats in docs/solver.md). Deterministic output: fixed order, fixed precision, no times.
 #pragma once
 
@@ -17,7 +17,7 @@
 namespace tradeoff {
 
 struct ReferencePoint {
-  std::string name;  // "sigma_on", "sigma_off"
+  std::string name;  // "sigma_on", "sigma_off", "sigma_on:NAME" (several modules)
   ObjectiveValues values;
   ObjectiveValues standard_error = ObjectiveValues::unknown();  // solver/prediction_error.h
   ObjectiveValues robust_bound = ObjectiveValues::unknown();    // solver/interval_mdp.h
@@ -48,7 +48,11 @@ struct WindowSummary {
 struct ParetoReport {
   ParetoFront front;
   std::optional<RobustSummary> robust;  // absent when the MDP carries no counts or spread
-  std::optional<ReferencePoint> sigma_on, sigma_off;  // triangular MDPs only
+  // Triangular MDPs only. With two or more modules sigma_on is the first module's
+  // ("sigma_on:NAME"), the one the saved percentages are relative to, and more_sigma_on holds
+  // the other modules' in module order; with one module more_sigma_on is empty.
+  std::optional<ReferencePoint> sigma_on, sigma_off;
+  std::vector<ReferencePoint> more_sigma_on;
   std::optional<WindowSummary> window;                // bounded MDPs only
   std::string scenario_name, scenario_hash;
 };
@@ -65,9 +69,13 @@ std::string plain_decimal(double v, int significant = 12);
 // plain_decimal, or "" for a value that is not known (NaN): an empty CSV field.
 std::string plain_decimal_or_empty(double v);
 
-// The paper's table (Table I): the sigma_on row, then every vertex (numbered from 1) with
-// P_targ, P_coll, E_energy, E_energy_loc (E_duration when it is an objective), and the % of
-// both energies saved over sigma_on; sigma_on / sigma_off marked where they are vertices.
+// Every sigma_on of the report: sigma_on, then more_sigma_on.
+std::vector<const ReferencePoint*> all_sigma_on(const ParetoReport& report);
+
+// The paper's table (Table I): the sigma_on row (one per module, sigma_on:NAME, with several),
+// then every vertex (numbered from 1) with P_targ, P_coll, E_energy, E_energy_loc (E_duration
+// when it is an objective), and the % of both energies saved over sigma_on (the first module's);
+// sigma_on / sigma_off marked where they are vertices.
 // Vertices with P_targ below `min_p_targ` are left out of the rows (the count says so).
 std::string pareto_table(const ParetoReport& report, double min_p_targ = 0.0);
 

@@ -11,6 +11,7 @@
 #include "common/input_error.h"
 #include "solver/front_membership.h"
 #include "solver/mixture.h"
+#include "solver/off_path.h"
 #include "solver/pareto_front.h"
 #include "solver/random_mdp.h"
 #include "solver/reference_schedules.h"
@@ -332,6 +333,40 @@ TEST(ModularSchedule, PolicyFromScheduleChecksModulesAndOfferedChoices) {
     EXPECT_NE(what.find("on:lidar, which s_1^1,gnss does not offer"), std::string::npos) << what;
     EXPECT_NE(what.find("it offers on:gnss, off"), std::string::npos) << what;
   }
+}
+
+// sigma_on:NAME keeps its own module on: on:NAME at s_0^0 and on every s_i^{i,NAME}; it reaches
+// no state of the other module and no s_i^j with j < i.
+TEST(ReferenceSchedules, EveryModuleHasItsSigmaOn) {
+  const TriangularMdp mdp = random_triangular_mdp(two_module_options(7, 5));
+  EXPECT_EQ(sigma_on_name(mdp, 1), "sigma_on:lidar");
+  for (int module = 0; module < 2; ++module) {
+    const auto on = sigma_on_choices(mdp, module);
+    const Policy p = Policy::deterministic(mdp, on);
+    const std::vector<bool> reached = states_reached(mdp, p);
+    for (StateId id = 0; id < mdp.state_count(); ++id) {
+      const MdpState& s = mdp.state(id);
+      if (s.kind != StateKind::decision) continue;
+      const Choice& c = s.choices[on[id]];
+      if (reached[id]) {
+        EXPECT_TRUE(s.i == s.j && (s.i == 0 || s.m == module)) << mdp.state_label(id);
+        if (s.i < mdp.waypoints()) {
+          EXPECT_EQ(mdp.action_label(c), std::string("on:") + (module == 0 ? "gnss" : "lidar")) << mdp.state_label(id);
+        }
+      }
+      if (s.i < mdp.waypoints() && s.i != s.j && c.action == Action::sbo) {
+        EXPECT_EQ(c.module, module);
+      }
+    }
+  }
+  EXPECT_THROW(sigma_on_choices(mdp, 2), std::invalid_argument);
+  // The off-path rule keeps its meaning: the values of a schedule do not move, and the unreached
+  // rows take their first choice.
+  const Policy p = Policy::deterministic(mdp, sigma_on_choices(mdp, 1));
+  const Policy canonical = with_canonical_off_path(mdp, p);
+  EXPECT_NEAR(evaluate_policy(mdp, canonical).energy_j, evaluate_policy(mdp, p).energy_j, 1e-9);
+  const StateId unreached = mdp.decision_state(3, 2, 0);
+  EXPECT_EQ(canonical.probability(unreached, 0), 1.0);
 }
 
 }  // namespace
