@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "common/input_error.h"
+#include "exporters/text_format.h"
 #include "solver/off_path.h"
 
 namespace tradeoff {
@@ -25,12 +26,12 @@ std::string state_text(const TriangularMdp& mdp, StateId s) {
     case StateKind::free: return fmt::format("{} (FREE)", s);
     case StateKind::decision: break;
   }
-  return mdp.is_triangular() ? fmt::format("{} (s_{}^{})", s, st.i, st.j) : std::to_string(s);
+  return mdp.is_triangular() ? fmt::format("{} ({})", s, mdp.state_label(s)) : std::to_string(s);
 }
 
-std::string offered(const MdpState& st) {
+std::string offered(const TriangularMdp& mdp, const MdpState& st) {
   std::string names;
-  for (const Choice& c : st.choices) names += (names.empty() ? "" : ", ") + std::string(action_name(c.action));
+  for (const Choice& c : st.choices) names += (names.empty() ? "" : ", ") + exporters::prism_action_name(mdp, c);
   return names.empty() ? "none" : names;
 }
 
@@ -96,11 +97,11 @@ void check_adversary_against_mdp(const TriangularMdp& mdp, const AdversaryFile& 
     const MdpState& st = mdp.state(static_cast<StateId>(s));
     const Choice* choice = nullptr;
     for (const Choice& c : st.choices)
-      if (t.action == action_name(c.action)) choice = &c;
+      if (t.action == exporters::prism_action_name(mdp, c)) choice = &c;
     if (!choice) {
       throw InputError(adversary_path, t.line, "action",
                        with_hint(fmt::format("state {} does not offer action '{}' (it offers {})",
-                                             state_text(mdp, static_cast<StateId>(s)), t.action, offered(st)),
+                                             state_text(mdp, static_cast<StateId>(s)), t.action, offered(mdp, st)),
                                  hint));
     }
     long long d = our_state(t.target, t.line);

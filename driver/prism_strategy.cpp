@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "common/input_error.h"
+#include "exporters/text_format.h"
 
 namespace tradeoff {
 
@@ -34,7 +35,7 @@ PrismStrategy policy_from_adversary(const TriangularMdp& mdp, const AdversaryFil
     for (const auto& [name, p] : actions) {
       std::size_t found = state.choices.size();
       for (std::size_t k = 0; k < state.choices.size(); ++k) {
-        if (name == action_name(state.choices[k].action)) {
+        if (name == exporters::prism_action_name(mdp, state.choices[k])) {
           if (found != state.choices.size()) {
             throw InputError(adversary_path, 0, "action",
                              fmt::format("state {} offers action '{}' twice", s, name));

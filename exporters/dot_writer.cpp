@@ -27,6 +27,9 @@ std::string node_label(const TriangularMdp& mdp, StateId s) {
   std::string label = st.kind != StateKind::decision || !mdp.is_triangular() ? "\"" : "<s<SUB>";
   if (st.kind != StateKind::decision) return label + node_id(mdp, s) + "\"";
   if (!mdp.is_triangular()) return label + std::to_string(s) + "\"";
+  if (mdp.modules() >= 2 && st.j >= 1)  // s_i^{j,NAME}
+    return label + std::to_string(st.i) + "</SUB><SUP>" + std::to_string(st.j) + "," +
+           mdp.module_names().at(static_cast<std::size_t>(st.m)) + "</SUP>>";
   return label + std::to_string(st.i) + "</SUB><SUP>" + std::to_string(st.j) + "</SUP>>";
 }
 
@@ -67,19 +70,26 @@ void write_dot(const TriangularMdp& mdp, std::ostream& out, const DotOptions& op
          "// keep the triangle layout). Columns: decision point i; rows: last localized waypoint j.\n"
          "// Edges: blue on, grey dashed off, orange sbo (start, boot, on), black end/stay; red\n"
          "// dotted to coll. Labels: action and probability (k of N particles).\n";
+  if (mdp.is_triangular() && mdp.modules() >= 2)
+    out << "// Several localization modules: one row per module m for each j >= 1 (s_i^{j,m}), and the\n"
+           "// actions name their module (on:NAME, sbo:NAME).\n";
   for (const std::string& line : provenance_lines(mdp)) out << "//   " << line << "\n";
   out << "digraph mdp {\n"
          "  rankdir=LR;\n"
          "  node [shape=circle, fontname=\"Helvetica\", fontsize=11];\n"
          "  edge [fontname=\"Helvetica\", fontsize=8];\n";
   if (mdp.is_triangular()) {
+    // Row of s_i^{j,m} in its column: j with one module; 0 for s_i^0, then 1 + (j-1)K + m.
+    const int k = mdp.modules();
+    auto row_of = [k](int j, int m) { return j == 0 ? 0 : 1 + (j - 1) * k + m; };
     for (int i = 0; i <= mdp.waypoints(); ++i) {
       out << "  { rank=same;";
-      for (int j = 0; j <= i; ++j) {
-        const StateId s = mdp.decision_state(i, j);
-        out << " " << node_id(mdp, s) << " [label=" << node_label(mdp, s) << ", " << position(i, j)
-            << (mdp.state(s).reached == 0 ? ", style=dotted" : "") << "];";
-      }
+      for (int j = 0; j <= i; ++j)
+        for (int m = 0; m < (j == 0 ? 1 : k); ++m) {
+          const StateId s = mdp.decision_state(i, j, m);
+          out << " " << node_id(mdp, s) << " [label=" << node_label(mdp, s) << ", " << position(i, row_of(j, m))
+              << (mdp.state(s).reached == 0 ? ", style=dotted" : "") << "];";
+        }
       out << " }\n";
     }
     out << "  { rank=same;";
@@ -90,9 +100,8 @@ void write_dot(const TriangularMdp& mdp, std::ostream& out, const DotOptions& op
     out << " }\n";
     // Invisible edges keep j increasing downwards inside each column.
     for (int i = 1; i <= mdp.waypoints(); ++i)
-      for (int j = 0; j < i; ++j)
-        out << "  " << node_id(mdp, mdp.decision_state(i, j)) << " -> "
-            << node_id(mdp, mdp.decision_state(i, j + 1)) << " [style=invis];\n";
+      for (StateId s = mdp.decision_state(i, 0); s < mdp.decision_state(i, i, k - 1); ++s)
+        out << "  " << node_id(mdp, s) << " -> " << node_id(mdp, s + 1) << " [style=invis];\n";
     out << "  coll -> targ -> free [style=invis];\n";
   } else {
     for (StateId s = 0; s < mdp.state_count(); ++s)
@@ -105,7 +114,7 @@ void write_dot(const TriangularMdp& mdp, std::ostream& out, const DotOptions& op
       for (const Transition& t : c.transitions) {
         if (t.probability <= 0.0) continue;
         out << "  " << node_id(mdp, s) << " -> " << node_id(mdp, t.target) << " [label=\""
-            << action_name(c.action) << " " << format_probability(mdp, t) << "\", ";
+            << mdp.action_label(c) << " " << format_probability(mdp, t) << "\", ";
         if (t.target == mdp.coll() && s != mdp.coll())
           out << "color=\"#c0392b\", style=dotted";
         else

@@ -454,6 +454,17 @@ std::vector<std::pair<std::string, std::string>> find_trew(const std::string& pr
   return found;
 }
 
+// The action of a PRISM label "on_NAME" / "sbo_NAME" (tradeoff's export of a model with several
+// localization modules, NAME a module name); nothing for any other label.
+std::optional<Action> modular_action(const std::string& label) {
+  for (const auto& [prefix, action] : {std::pair{"on_", Action::on}, std::pair{"sbo_", Action::sbo}}) {
+    const std::string p = prefix;
+    if (label.size() > p.size() && label.compare(0, p.size(), p) == 0 && is_module_name(label.substr(p.size())))
+      return action;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 TriangularMdp read_explicit_model(const ExplicitSources& src, ExplicitReadInfo* info_out) {
@@ -487,8 +498,11 @@ TriangularMdp read_explicit_model(const ExplicitSources& src, ExplicitReadInfo* 
     st.reached = 0;
     for (std::size_t c = 0; c < st.choices.size(); ++c) {
       Choice& ch = st.choices[c];
-      if (auto a = action_from_name(tra.names[s][c])) {
+      const std::string& name = tra.names[s][c];
+      if (auto a = action_from_name(name)) {
         ch.action = *a;
+      } else if (const auto modular = modular_action(name)) {
+        ch.action = *modular;  // on_NAME / sbo_NAME of a model with several modules
       } else {
         const bool self = ch.transitions.size() == 1 && ch.transitions[0].target == s;
         ch.action = self ? Action::stay : Action::end;

@@ -21,8 +21,10 @@ struct ExplicitReadInfo {
   std::vector<std::string> rewards_read;     // reward structures used (energy, ...)
   std::vector<std::string> rewards_ignored;  // others, e.g. "time", "targ_r", or unnamed files
   // The action label of every choice as written in the .tra ([state][choice]). Labels that are
-  // not tradeoff actions (on, off, sbo, end, stay) become Action::stay on a probability-1
-  // self-loop and Action::end otherwise; the original names are kept here.
+  // not tradeoff actions (on, off, sbo, end, stay, and on_NAME / sbo_NAME of a model with several
+  // localization modules, read as on / sbo) become Action::stay on a probability-1 self-loop and
+  // Action::end otherwise; the original names are kept here (the model read is a general MDP,
+  // whose actions carry no module).
   std::vector<std::vector<std::string>> action_names;
 };
 

@@ -45,7 +45,7 @@ void write_explicit_tra(const TriangularMdp& mdp, std::ostream& out) {
   out << mdp.state_count() << " " << mdp.choice_count() << " " << transition_count(mdp) << "\n";
   for (StateId s = 0; s < mdp.state_count(); ++s) {
     const MdpState& st = mdp.state(s);
-    const std::vector<std::string> labels = action_labels(st);
+    const std::vector<std::string> labels = action_labels(mdp, st);
     for (std::size_t c = 0; c < st.choices.size(); ++c)
       for (const Transition& t : st.choices[c].transitions) {
         if (t.probability <= 0.0) continue;

@@ -58,7 +58,19 @@ class ModelWriter {
          << " of the localization schedule: resource-performance trade-off analysis.\n";
     for (const std::string& line : provenance_lines(mdp_)) out_ << "//   " << line << "\n";
     out_ << "//\n";
-    if (mdp_.is_triangular()) {
+    if (mdp_.is_triangular() && mdp_.modules() >= 2) {
+      const std::string k = std::to_string(mdp_.modules());
+      out_ << "// Localization modules (m): ";
+      for (int m = 0; m < mdp_.modules(); ++m)
+        out_ << (m ? ", " : "") << m << " = " << mdp_.module_names()[static_cast<std::size_t>(m)];
+      out_ << ".\n"
+              "// States (variable s): s_i^{j,m} is \"at decision point i (waypoint i reached), last localized\n"
+              "// at waypoint j, by module m\", 0 <= j <= i <= n; row i holds s_i^0 (not localized since the\n"
+              "// start) at s = i + " << k << "*i(i-1)/2, then s_i^{j,m} at that + 1 + (j-1)*" << k << " + m for j >= 1.\n"
+              "// Then COLL, TARG and FREE, absorbing in the MDP. The formulas wp, lastloc, lastmod and the\n"
+              "// labels \"by_NAME\" (below) decode s. s is the state index of tradeoff's MDP; PRISM numbers\n"
+              "// only the reachable states (in order of s), so map its indices through -exportstates.\n";
+    } else if (mdp_.is_triangular()) {
       out_ << "// States (variable s): s = i(i+1)/2 + j is s_i^j, \"at decision point i (waypoint i\n"
               "// reached), last localized at waypoint j\", 0 <= j <= i <= n; then COLL, TARG and FREE,\n"
               "// absorbing in the MDP. s is the state index of tradeoff's MDP; PRISM numbers only the\n"
@@ -71,7 +83,13 @@ class ModelWriter {
               "// the one-shot rewards \"targ_r\" and \"coll_r\" count reaching targ and coll exactly once\n"
               "// (their totals equal P_targ and P_coll). The explicit files carry the MDP without SINK.\n";
     }
-    if (mdp_.is_triangular()) {
+    if (mdp_.is_triangular() && mdp_.modules() >= 2) {
+      out_ << "// Actions: [on_NAME] next law with module NAME on (offered where NAME localized last, and\n"
+              "// at the start for every module), [off] next law on odometry only, [sbo_NAME] start, boot\n"
+              "// and switch module NAME on over the next laws, [end] finish at the last waypoint (to TARG\n"
+              "// or FREE), [stay] absorbing.\n"
+              "// Probabilities are k/N: k of the N particles leaving a state arrive in the next one.\n";
+    } else if (mdp_.is_triangular()) {
       out_ << "// Actions: [on] next law with localization on, [off] next law on odometry only,\n"
               "// [sbo] start, boot and switch localization on over the next laws, [end] finish at the\n"
               "// last waypoint (to TARG or FREE), [stay] absorbing.\n"
@@ -131,7 +149,7 @@ class ModelWriter {
     // Only labels that occur may be listed; fixed order first, then any others sorted.
     std::set<std::string> used;
     for (const MdpState& st : mdp_.states())
-      for (const std::string& l : action_labels(st)) used.insert(l);
+      for (const std::string& l : action_labels(mdp_, st)) used.insert(l);
     if (sink_) used.insert("stay");
     std::string list = "mission";
     for (const char* a : {"on", "off", "sbo", "end", "stay"})
@@ -158,7 +176,7 @@ class ModelWriter {
       const std::string d = state_description(mdp_, s);
       if (!d.empty()) out_ << ": " << d;
       out_ << "\n";
-      const std::vector<std::string> labels = action_labels(st);
+      const std::vector<std::string> labels = action_labels(mdp_, st);
       for (std::size_t c = 0; c < st.choices.size(); ++c) {
         const Choice& ch = st.choices[c];
         const std::string guard = command_guard(s, c);
@@ -209,7 +227,7 @@ class ModelWriter {
     out_ << "rewards \"" << name << "\"\n";
     for (StateId s = 0; s < mdp_.state_count(); ++s) {
       const MdpState& st = mdp_.state(s);
-      const std::vector<std::string> labels = action_labels(st);
+      const std::vector<std::string> labels = action_labels(mdp_, st);
       for (std::size_t c = 0; c < st.choices.size(); ++c) {
         const double v = st.choices[c].*field;
         if (v == 0.0 || (schedules_ && command_guard(s, c) == kNever)) continue;
@@ -235,7 +253,7 @@ class ModelWriter {
     out_ << "rewards \"" << name << "\"\n";
     if (s < mdp_.state_count()) {
       const MdpState& st = mdp_.state(s);
-      const std::vector<std::string> labels = action_labels(st);
+      const std::vector<std::string> labels = action_labels(mdp_, st);
       for (std::size_t c = 0; c < st.choices.size(); ++c)
         out_ << "  [" << labels[c] << "] s=" << value(s) << " : 1;\n";
     }
@@ -291,7 +309,7 @@ class ModelWriter {
   void mix_commands(StateId s) {
     const MdpState& st = mdp_.state(s);
     if (!schedules_ || st.kind != StateKind::decision) return;
-    const std::vector<std::string> labels = action_labels(st);
+    const std::vector<std::string> labels = action_labels(mdp_, st);
     for (std::size_t k = 0; k < schedules_->size(); ++k) {
       if (deterministic_choice(k, s) >= 0) continue;
       const std::vector<double>& p = (*schedules_)[k].probability[s];

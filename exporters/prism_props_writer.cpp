@@ -78,17 +78,27 @@ void write_prism_props(const TriangularMdp& mdp, std::ostream& out, const Proper
     // the states before waypoint k, and s_k^k is "localized at waypoint k". A literal k, because an
     // undefined constant here would stop PRISM from running the whole file without -const.
     const int kw = example_waypoint(mdp);
-    const std::string k = std::to_string(kw), first = std::to_string(mdp.decision_state(kw, 0)),
-                      localized = std::to_string(mdp.decision_state(kw, kw));
+    const std::string k = std::to_string(kw), first = std::to_string(mdp.decision_state(kw, 0));
+    // s_k^k, or with K modules the K states s_k^{k,m}, consecutive.
+    const StateId first_localized = mdp.decision_state(kw, kw, 0);
+    const std::string localized = std::to_string(first_localized);
+    const std::string last_localized = std::to_string(first_localized + static_cast<StateId>(mdp.modules()) - 1);
+    const bool modular = mdp.modules() >= 2 && kw >= 1;
     p.add("largest probability of a collision before waypoint " + k + " (on a step that starts before it; s<" +
               first + " is model.prism's wp<" + k +
               ");\n// another k on model.prism: -pf 'const int k; Pmax=? [ wp<k U \"coll\" ]' -const k=1:" +
               std::to_string(mdp.waypoints()),
           "Pmax=? [ s<" + first + " U \"coll\" ]");
     p.add("smallest probability of a collision before waypoint " + k, "Pmin=? [ s<" + first + " U \"coll\" ]");
-    p.add("largest probability of being localized at waypoint " + k + " (s=" + localized + " is s_" + k + "^" + k +
-              ", model.prism's wp=" + k + " & \"localized\")",
-          "Pmax=? [ F s=" + localized + " ]");
+    if (modular)
+      p.add("largest probability of being localized at waypoint " + k + " by any module (s=" + localized + ".." +
+                last_localized + " are s_" + k + "^{" + k + ",m} for every module m, model.prism's wp=" + k +
+                " & \"localized\")",
+            "Pmax=? [ F s>=" + localized + " & s<=" + last_localized + " ]");
+    else
+      p.add("largest probability of being localized at waypoint " + k + " (s=" + localized + " is s_" + k + "^" + k +
+                ", model.prism's wp=" + k + " & \"localized\")",
+            "Pmax=? [ F s=" + localized + " ]");
   }
 }
 

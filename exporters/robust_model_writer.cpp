@@ -81,7 +81,7 @@ void write_robust_model(const IntervalMdp& imdp, const std::vector<FixedSchedule
     const std::string d = state_description(mdp, s);
     if (!d.empty()) out << ": " << d;
     out << "\n";
-    const std::vector<std::string> labels = action_labels(st);
+    const std::vector<std::string> labels = action_labels(mdp, st);
     if (st.kind != StateKind::decision) {
       out << "  " << padded_action_label(labels[0]) << " s=" << value(mdp, s) << " -> 1 : (s'=" << value(mdp, s) << ");\n";
       continue;
@@ -122,7 +122,7 @@ void write_robust_model(const IntervalMdp& imdp, const std::vector<FixedSchedule
     for (StateId s = 0; s < mdp.state_count(); ++s) {
       const MdpState& st = mdp.state(s);
       if (st.kind != StateKind::decision) continue;
-      const std::vector<std::string> labels = action_labels(st);
+      const std::vector<std::string> labels = action_labels(mdp, st);
       for (std::size_t c = 0; c < st.choices.size(); ++c) {
         const double v = imdp.choice(s, c).reward_high[r];
         if (v != 0.0)

@@ -1,6 +1,8 @@
 // PRISM formulas and labels that say where a state of the triangular MDP is, so that properties
 // can name waypoints instead of state indices: wp (decision point i), lastloc (waypoint j of the
-// last localization), the labels "localized" and "done". Shared by every model file over s.
+// last localization), the labels "localized" and "done"; with several localization modules also
+// lastmod (the module m of s_i^{j,m}) and a label "by_NAME" per module. Shared by every model
+// file over s.
 #pragma once
 
 #include <iosfwd>
@@ -11,7 +13,7 @@
 namespace tradeoff::exporters {
 
 // The right-hand side of `formula wp`: i for s = s_i^j, -1 for coll, targ, free and anything
-// after them (SINK). A binary search over the row starts i(i+1)/2, so that its depth is about
+// after them (SINK). A binary search over the row starts i + K i(i-1)/2, so that its depth is about
 // log2(n) and PRISM parses and evaluates it fast for long missions.
 std::string waypoint_formula(const TriangularMdp& mdp);
 

@@ -33,7 +33,7 @@ std::string state_name(const TriangularMdp& mdp, StateId s) {
     case StateKind::free: return "free";
     case StateKind::decision: break;
   }
-  if (mdp.is_triangular()) return "s_" + std::to_string(st.i) + "^" + std::to_string(st.j);
+  if (mdp.is_triangular()) return mdp.state_label(s);
   return "state " + std::to_string(s);
 }
 
@@ -48,6 +48,7 @@ std::string state_description(const TriangularMdp& mdp, StateId s) {
   if (!mdp.is_triangular()) return s == mdp.initial() ? "initial state" : "";
   std::string d = "decision point " + std::to_string(st.i) + ", last localized at waypoint " +
                   std::to_string(st.j);
+  if (mdp.modules() >= 2 && st.j >= 1) d += " by " + mdp.module_names().at(static_cast<std::size_t>(st.m));
   if (st.i == 0) d = "start, localized";
   if (st.i == mdp.waypoints()) d += " (last waypoint)";
   if (!st.built) d += "; not built (beyond the window), no transition reaches it";
@@ -60,9 +61,16 @@ bool is_self_loop(const Choice& c, StateId s) {
   return c.transitions.size() == 1 && c.transitions[0].target == s;
 }
 
-std::vector<std::string> action_labels(const MdpState& st) {
+std::string prism_action_name(const TriangularMdp& mdp, const Choice& c) {
+  std::string label = mdp.action_label(c);
+  for (char& ch : label)
+    if (ch == ':') ch = '_';
+  return label;
+}
+
+std::vector<std::string> action_labels(const TriangularMdp& mdp, const MdpState& st) {
   std::vector<std::string> labels;
-  for (const Choice& c : st.choices) labels.push_back(action_name(c.action));
+  for (const Choice& c : st.choices) labels.push_back(prism_action_name(mdp, c));
   for (std::size_t a = 0; a < labels.size(); ++a)
     for (std::size_t b = a + 1; b < labels.size(); ++b)
       if (labels[a] == labels[b] && labels[a].find('_') == std::string::npos) {

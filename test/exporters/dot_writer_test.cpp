@@ -8,6 +8,7 @@
 #include "common/input_error.h"
 #include "golden_files.h"
 #include "sample_mdp.h"
+#include "solver/random_mdp.h"
 
 namespace tradeoff::exporters {
 namespace {
@@ -27,6 +28,23 @@ TEST(DotWriter, PlacesColumnsByDecisionPointAndRowsByLastLocalization) {
             std::string::npos) << t;
   EXPECT_NE(t.find("s0 -> s2 [label=\"on 9/10\""), std::string::npos);
   EXPECT_NE(t.find("s3 -> s4 [style=invis]"), std::string::npos);  // s_2^0 above s_2^1
+}
+
+// Two modules: column i holds s_i^0, then s_i^{j,gnss}, s_i^{j,lidar} for each j; edges name the module.
+TEST(DotWriter, GivesEachModuleItsRowAndNamesItsActions) {
+  const TriangularMdp mdp = random_triangular_mdp(two_module_options(3, 1));
+  std::ostringstream out;
+  write_dot(mdp, out);
+  const std::string t = out.str();
+  // Row 1: s1 = s_1^0, s2 = s_1^{1,gnss}, s3 = s_1^{1,lidar}.
+  EXPECT_NE(t.find("{ rank=same; s1 [label=<s<SUB>1</SUB><SUP>0</SUP>>, pos=\"110,0!\"]; "
+                   "s2 [label=<s<SUB>1</SUB><SUP>1,gnss</SUP>>, pos=\"110,-80!\"]; "
+                   "s3 [label=<s<SUB>1</SUB><SUP>1,lidar</SUP>>, pos=\"110,-160!\"]; }"),
+            std::string::npos)
+      << t;
+  EXPECT_NE(t.find("s0 -> s3 [label=\"on:lidar "), std::string::npos) << t;
+  EXPECT_NE(t.find("s2 -> s3 [style=invis]"), std::string::npos) << t;
+  EXPECT_NE(t.find("one row per module"), std::string::npos) << t;
 }
 
 TEST(DotWriter, RefusesLargeModelsUnlessForced) {

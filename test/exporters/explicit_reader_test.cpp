@@ -6,6 +6,9 @@
 #include <sstream>
 
 #include "common/input_error.h"
+#include "exporters/explicit_writer.h"
+#include "solver/pareto_front.h"
+#include "solver/random_mdp.h"
 #include "reference_values.h"
 
 namespace tradeoff::exporters {
@@ -58,6 +61,37 @@ std::string error_of(const std::string& tra, const std::string& lab = kLab, cons
     return e.what();
   }
   return "(no error)";
+}
+
+// Our explicit files of a two-module MDP: the actions on_NAME / sbo_NAME read back as on / sbo
+// (the labels kept), and the model read has the same Pareto front.
+TEST(ExplicitReader, ReadsBackAnExportWithSeveralModules) {
+  const TriangularMdp mdp = random_triangular_mdp(two_module_options(5, 6));
+  std::stringstream tra, lab, energy, loc, duration;
+  write_explicit_tra(mdp, tra);
+  write_explicit_lab(mdp, lab);
+  write_explicit_trew(mdp, RewardKind::energy, energy);
+  write_explicit_trew(mdp, RewardKind::energy_loc, loc);
+  write_explicit_trew(mdp, RewardKind::duration, duration);
+  ExplicitSources src{&tra, "m.tra", &lab, "m.lab", {{&energy, "m-energy.trew"}, {&loc, "m-energy_loc.trew"},
+                                                      {&duration, "m-duration.trew"}}};
+  ExplicitReadInfo info;
+  const TriangularMdp back = read_explicit_model(src, &info);
+  ASSERT_EQ(back.state_count(), mdp.state_count());
+  EXPECT_EQ(info.action_names[0], (std::vector<std::string>{"on_gnss", "on_lidar", "off"}));
+  const StateId s21 = mdp.decision_state(2, 1, 1);  // s_2^{1,lidar}: off, sbo_gnss, sbo_lidar (where they fit)
+  ASSERT_EQ(info.action_names[s21].size(), mdp.state(s21).choices.size());
+  for (std::size_t c = 0; c < mdp.state(s21).choices.size(); ++c) {
+    EXPECT_EQ(back.state(s21).choices[c].action, mdp.state(s21).choices[c].action) << info.action_names[s21][c];
+    const std::string label = mdp.action_label(mdp.state(s21).choices[c]);
+    EXPECT_EQ(info.action_names[s21][c], label == "off" ? "off" : "sbo_" + label.substr(4));
+  }
+  const std::vector<Objective> three = {Objective::p_targ, Objective::p_coll, Objective::e_energy};
+  const ParetoFront a = compute_pareto_front(mdp, three), b = compute_pareto_front(back, three);
+  ASSERT_EQ(a.vertices.size(), b.vertices.size());
+  for (std::size_t v = 0; v < a.vertices.size(); ++v)
+    for (Objective o : three)
+      EXPECT_NEAR(a.vertices[v].values.get(o), b.vertices[v].values.get(o), 1e-9 * std::max(1.0, a.vertices[v].values.get(o)));
 }
 
 TEST(ExplicitReader, AcceptsAGoodSmallModel) {

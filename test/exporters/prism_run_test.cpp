@@ -25,6 +25,7 @@
 #include "solver/mixture.h"
 #include "solver/pareto_front.h"
 #include "solver/policy.h"
+#include "solver/random_mdp.h"
 #include "solver/reference_schedules.h"
 #include "golden_files.h"
 #include "reference_values.h"
@@ -139,7 +140,37 @@ const TriangularMdp& small() {
   static const TriangularMdp m = test::small_mdp();
   return m;
 }
-const Case kCases[] = {{"small", small, false}, {"small-duration", small, true}, {"tiny", tiny_mdp, false}};
+// Two localization modules (gnss, lidar): actions on_gnss, sbo_lidar, ..., states s_i^{j,m}.
+const TriangularMdp& two_modules() {
+  static const TriangularMdp m = random_triangular_mdp(two_module_options(5, 3, 200));
+  return m;
+}
+const Case kCases[] = {{"small", small, false},
+                       {"small-duration", small, true},
+                       {"tiny", tiny_mdp, false},
+                       {"two-modules", two_modules, false}};
+
+// The largest probability of reaching a state localized at waypoint k (s_k^k, or s_k^{k,m} for
+// any module m), by a backward pass (every transition goes to a larger state index).
+double localized_at(const TriangularMdp& mdp, int k) {
+  std::vector<double> v(mdp.state_count(), 0.0);
+  for (StateId s = static_cast<StateId>(mdp.state_count()); s-- > 0;) {
+    const MdpState& st = mdp.state(s);
+    if (st.kind != StateKind::decision) continue;
+    if (st.i == k && st.j == k) {
+      v[s] = 1.0;
+      continue;
+    }
+    double best = 0.0;
+    for (const Choice& c : st.choices) {
+      double x = 0.0;
+      for (const Transition& t : c.transitions) x += t.probability * v[t.target];
+      best = std::max(best, x);
+    }
+    v[s] = best;
+  }
+  return v[mdp.initial()];
+}
 
 class RealPrism : public ::testing::TestWithParam<Case> {
  protected:
@@ -172,7 +203,10 @@ TEST_P(RealPrism, EveryPropertyRunsAndSingleObjectivesMatchTheBackwardPass) {
   const int k = example_waypoint(mdp);
   EXPECT_NEAR(number(r[11]), collision_before(mdp, k, Optimum::max), 1e-9);
   EXPECT_NEAR(number(r[12]), collision_before(mdp, k, Optimum::min), 1e-9);
-  EXPECT_NEAR(number(r[13]), test::optimal_value(mdp, mdp.decision_state(k, k), Optimum::max), 1e-9);
+  EXPECT_NEAR(number(r[13]), localized_at(mdp, k), 1e-9);
+  if (mdp.modules() == 1) {
+    EXPECT_NEAR(number(r[13]), test::optimal_value(mdp, mdp.decision_state(k, k), Optimum::max), 1e-9);
+  }
   // The P and the one-shot-reward encodings of the constrained query agree (both may be NaN).
   if (r[3] == "NaN" || r[4] == "NaN")
     EXPECT_EQ(r[3], r[4]);
@@ -371,6 +405,42 @@ TEST_P(RealPrism, ScheduleFixedModelGivesTheSchedulesValues) {
   EXPECT_NEAR(number(results(one)[0]), evaluate_policy(mdp, schedules[2].second).p_targ, 1e-9);
   const std::string one_bad = run_prism(prism, dir, {"one.prism", "one.props", "-prop", "1", "-const", "sched=2"});
   EXPECT_THAT(error_lines(one_bad), ::testing::Contains(::testing::HasSubstr("already been defined"))) << one_bad;
+}
+
+// The formulas wp, lastloc, lastmod and the labels "localized" and "by_NAME" of a two-module
+// model.prism, as PRISM evaluates them, at every state against the MDP's own (i, j, m).
+TEST(RealPrismModules, StateFormulasNameTheWaypointsAndTheModule) {
+  const std::string prism = find_prism(false);
+  if (prism.empty()) TRADEOFF_SKIP_WITHOUT_PRISM("PRISM not found: set TRADEOFF_PRISM to its bin/prism (or put it in PATH)");
+  const TriangularMdp& mdp = two_modules();
+  const std::string dir = test::temp_dir("prism-modules-formulas");
+  export_all(mdp, dir, ExportFormats::all(), ExportOptions{});
+  std::string facts = "true";
+  std::string gnss = "false", lidar = "false";
+  for (StateId s = 0; s < mdp.state_count(); ++s) {
+    const MdpState& st = mdp.state(s);
+    const bool decision = st.kind == StateKind::decision;
+    const int wp = decision ? st.i : -1, lastloc = decision ? st.j : -1, lastmod = decision && st.j >= 1 ? st.m : -1;
+    const std::string localized = decision && st.i == st.j ? "\"localized\"" : "!\"localized\"";
+    facts += " & (s=" + std::to_string(s) + " => (wp=" + std::to_string(wp) + " & lastloc=" + std::to_string(lastloc) +
+             " & lastmod=" + std::to_string(lastmod) + " & " + localized + "))";
+    if (lastmod == 0) gnss += " | s=" + std::to_string(s);
+    if (lastmod == 1) lidar += " | s=" + std::to_string(s);
+  }
+  std::ofstream(dir + "/formulas.props") << "filter(forall, " << facts << ")\n"
+                                         << "filter(forall, \"by_gnss\" <=> (" << gnss << "))\n"
+                                         << "filter(forall, \"by_lidar\" <=> (" << lidar << "))\n";
+  const std::string log = run_prism(prism, dir, {"model.prism", "formulas.props"});
+  EXPECT_THAT(error_lines(log), ::testing::IsEmpty()) << log;
+  EXPECT_EQ(results(log), (std::vector<std::string>{"true", "true", "true"})) << log;
+  // The model names the modules' actions and states as PRISM identifiers and comments.
+  std::ifstream in(dir + "/model.prism");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("[on_gnss] s=0 "), std::string::npos);
+  EXPECT_NE(text.find("[on_lidar] s=0 "), std::string::npos);
+  EXPECT_NE(text.find("[sbo_lidar]"), std::string::npos);
+  EXPECT_NE(text.find("s_1^1,lidar: decision point 1, last localized at waypoint 1 by lidar"), std::string::npos);
+  EXPECT_NE(text.find("Localization modules (m): 0 = gnss, 1 = lidar."), std::string::npos);
 }
 
 // The models without schedules refuse a sched value instead of answering for another model:
