@@ -147,8 +147,10 @@ bool robust_crosscheck(std::ostream& report, const TriangularMdp& mdp, const std
     schedules.push_back(fixed_schedule(mdp, name, p));
     policies.push_back(p);
   };
-  add("sigma_on", Policy::deterministic(mdp, sigma_on_choices(mdp)));
+  add(sigma_on_name(mdp, 0), Policy::deterministic(mdp, sigma_on_choices(mdp, 0)));
   add("sigma_off", Policy::deterministic(mdp, sigma_off_choices(mdp)));
+  for (int m = 1; m < mdp.modules(); ++m)
+    add(sigma_on_name(mdp, m), Policy::deterministic(mdp, sigma_on_choices(mdp, m)));
   for (const char* name : {"matched", "tradeoff"}) {
     const fs::path file = fs::path(out_dir) / "schedules" / (std::string(name) + ".csv");
     std::error_code ec;

@@ -230,7 +230,8 @@ int run_schedule(const std::vector<std::string>& args) {
       ("maximize", po::value(&maximize), "objective to maximize (e.g. P_targ)")
       ("subject-to", po::value(&subject_to), "constraints, e.g. \"P_targ>=0.99,P_coll<=0.01\"; alone: "
                                              "is this achievable?")
-      ("sigma", po::value(&sigma), "a reference schedule: on (sigma_on) or off (sigma_off)")
+      ("sigma", po::value(&sigma), "a reference schedule: on (sigma_on) or off (sigma_off); with several "
+                                   "localization modules on:NAME (sigma_on:NAME; on is the first module's)")
       ("from-adversary", po::value(&adversary_path),
        "a strategy PRISM exported with -lp -exportadv FILE (e.g. model.props property 5), checked against mdp.json")
       ("adversary-states", po::value(&adversary_states),
@@ -257,7 +258,7 @@ int run_schedule(const std::vector<std::string>& args) {
   pos.add("out", 1);
   po::variables_map vm;
   if (!parse_options("schedule", "OUT (--vertex K | --mix K:w,... | --minimize X | --maximize X | "
-                                 "--subject-to C | --sigma on|off | --from-adversary FILE) [options]",
+                                 "--subject-to C | --sigma on|off|on:NAME | --from-adversary FILE) [options]",
                      opts, pos, args, vm))
     return kOk;
   const Console console(quiet);
@@ -361,9 +362,23 @@ int run_schedule(const std::vector<std::string>& args) {
     what = std::move(from.what);
     solver_comment = std::move(from.comment);
   } else if (vm.count("sigma")) {
-    if (sigma != "on" && sigma != "off") throw InputError("command line", 0, "--sigma", "expected on or off");
-    policy = Policy::deterministic(mdp, sigma == "on" ? sigma_on_choices(mdp) : sigma_off_choices(mdp));
-    what = "sigma_" + sigma;
+    int module = 0;
+    bool known = sigma == "on" || sigma == "off";
+    std::string modules_text;
+    for (int m = 0; m < mdp.modules() && mdp.modules() >= 2; ++m) {
+      const std::string& name = mdp.module_names()[static_cast<std::size_t>(m)];
+      modules_text += (modules_text.empty() ? "" : ", ") + ("on:" + name);
+      if (sigma == "on:" + name) {
+        known = true;
+        module = m;
+      }
+    }
+    if (!known)
+      throw InputError("command line", 0, "--sigma",
+                       "expected on or off" + (modules_text.empty() ? std::string() : ", or one of " + modules_text) +
+                           ", got \"" + sigma + "\"");
+    policy = Policy::deterministic(mdp, sigma == "off" ? sigma_off_choices(mdp) : sigma_on_choices(mdp, module));
+    what = sigma == "off" ? std::string("sigma_off") : sigma_on_name(mdp, module);
   } else {
     Query q;
     if (!minimize.empty()) q.optimize = objective_argument(minimize, "--minimize");

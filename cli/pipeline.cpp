@@ -191,8 +191,12 @@ exporters::FixedSchedule fixed_schedule(const TriangularMdp& mdp, const std::str
 
 std::vector<exporters::FixedSchedule> reference_fixed_schedules(const TriangularMdp& mdp) {
   if (!mdp.is_triangular()) return {};
-  return {fixed_schedule(mdp, "sigma_on", Policy::deterministic(mdp, sigma_on_choices(mdp))),
-          fixed_schedule(mdp, "sigma_off", Policy::deterministic(mdp, sigma_off_choices(mdp)))};
+  std::vector<exporters::FixedSchedule> out = {
+      fixed_schedule(mdp, sigma_on_name(mdp, 0), Policy::deterministic(mdp, sigma_on_choices(mdp, 0))),
+      fixed_schedule(mdp, "sigma_off", Policy::deterministic(mdp, sigma_off_choices(mdp)))};
+  for (int m = 1; m < mdp.modules(); ++m)  // the other modules' sigma_on after sigma_off, which stays sched = 2
+    out.push_back(fixed_schedule(mdp, sigma_on_name(mdp, m), Policy::deterministic(mdp, sigma_on_choices(mdp, m))));
+  return out;
 }
 
 std::vector<std::string> write_run_schedule_model(const TriangularMdp& mdp,

@@ -67,7 +67,8 @@ void write_all_exports(const TriangularMdp& mdp, const Scenario& sc, const std::
 // A schedule as the robust model writer takes it (its probabilities per state and choice).
 exporters::FixedSchedule fixed_schedule(const TriangularMdp& mdp, const std::string& name, const Policy& policy);
 
-// The schedules of model-sched.prism that need no front: sigma_on, sigma_off (sched = 1, 2); none
+// The schedules of model-sched.prism that need no front: sigma_on, sigma_off (sched = 1, 2); with
+// several modules sigma_on:FIRST, sigma_off, then sigma_on:NAME of the others (sched = 3..); none
 // for a general MDP.
 std::vector<exporters::FixedSchedule> reference_fixed_schedules(const TriangularMdp& mdp);
 

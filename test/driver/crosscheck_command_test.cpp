@@ -1,6 +1,7 @@
 // `tradeoff crosscheck` end to end (the real executable, run through run_process): exit codes
 // and messages when PRISM is missing or misconfigured, and — when the real programs are found
-// through TRADEOFF_PRISM / TRADEOFF_PRISM_GAMES — agreement on the exported tiny scenario.
+// through TRADEOFF_PRISM / TRADEOFF_PRISM_GAMES — agreement on the exported tiny scenario, a
+// paper scenario and an MDP with two localization modules.
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -11,9 +12,12 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "abstraction/mdp_json.h"
 #include "common/input_error.h"
 #include "driver/prism_installation.h"
 #include "driver/process_runner.h"
+#include "solver/random_mdp.h"
+#include "solver/schedule.h"
 #include "test/driver/prism_fixture.h"
 #include "test/external_programs.h"
 
@@ -145,6 +149,73 @@ TEST_F(CrosscheckCommand, RealProgramsAgreeOnAPaperScenarioAtReducedParticles) {
   EXPECT_GE(std::stoi(m[1]), 5) << output_;
   EXPECT_EQ(m[1], m[2]) << output_;
   EXPECT_THAT(output_, HasSubstr("vertex   3: PRISM value"));
+}
+
+// A synthetic two-module MDP with the data of an abstraction's interval MDP: every transition's
+// outcome carries the choice's mean rewards, no spread within, and a range twice the mean.
+TriangularMdp two_module_mdp_with_spread() {
+  TriangularMdp mdp = random_triangular_mdp(two_module_options(4, 2, 400));
+  for (StateId s = 0; s < mdp.state_count(); ++s)
+    for (Choice& c : mdp.state(s).choices) {
+      if (c.energy_j == 0.0 && c.energy_loc_j == 0.0 && c.duration_s == 0.0) continue;
+      RewardSpread sp;
+      sp.outcome_mean.assign(c.transitions.size(), {c.energy_j, c.energy_loc_j, c.duration_s});
+      sp.range = {2 * c.energy_j, 2 * c.energy_loc_j, 2 * c.duration_s};
+      c.spread = sp;
+    }
+  return mdp;
+}
+
+// `tradeoff crosscheck` on an MDP with two localization modules (gnss, lidar) against the real
+// PRISM and PRISM-games: the front, both queries, two vertices' PRISM strategies (read back by
+// their module action names on_gnss, sbo_lidar, ...) and the interval MDP with every module's
+// sigma_on; then `pareto --solver prism-games` and `schedule --solver prism` on it.
+TEST_F(CrosscheckCommand, RealProgramsAgreeOnATwoModuleMdp) {
+  if (const std::string why = missing_program(out_ / "probe"); !why.empty())
+    TRADEOFF_SKIP_WITHOUT_PRISM("the two-module crosscheck is skipped: " << why);
+  const fs::path dir = out_ / "modules";
+  fs::create_directories(dir);
+  const TriangularMdp mdp = two_module_mdp_with_spread();
+  ASSERT_FALSE(mdp.structure_defect().has_value());
+  {
+    std::ofstream json(dir / "mdp.json");
+    write_mdp_json(mdp, json);
+  }
+  EXPECT_EQ(run({dir.string(), "--vertex-strategies", "2"}), 0) << output_;
+  EXPECT_THAT(output_, HasSubstr("front: agrees"));
+  EXPECT_THAT(output_, HasSubstr("interval MDP: agrees"));
+  EXPECT_THAT(output_, HasSubstr("sigma_on:gnss"));
+  EXPECT_THAT(output_, HasSubstr("sigma_on:lidar"));
+  EXPECT_THAT(output_, HasSubstr("vertex   2: PRISM value"));
+  EXPECT_THAT(output_, HasSubstr("the solvers agree within the stated tolerances"));
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(output_, m, std::regex(R"(Pareto vertices: (\d+) embedded \(exact\), (\d+) PRISM-games)")))
+      << output_;
+  EXPECT_GE(std::stoi(m[1]), 3) << output_;
+  EXPECT_EQ(m[1], m[2]) << output_;
+
+  auto tool = [&](std::vector<std::string> args) {
+    ProcessSpec spec;
+    spec.argv = {TRADEOFF_BINARY};
+    spec.argv.insert(spec.argv.end(), args.begin(), args.end());
+    spec.log_path = (out_ / "tool.log").string();
+    spec.timeout_s = 600;
+    const ProcessResult r = run_process(spec);
+    output_ = test::slurp(spec.log_path);
+    return r.status == ProcessStatus::exited ? r.exit_code : -1;
+  };
+  EXPECT_EQ(tool({"pareto", dir.string(), "--solver", "prism-games"}), 0) << output_;
+  EXPECT_THAT(output_, HasSubstr("wrote"));
+  // PRISM's strategy for a constrained query, mapped back through the module actions: a schedule
+  // of the two modules that meets the bound on our MDP.
+  const fs::path csv = out_ / "prism-lp.csv";
+  EXPECT_EQ(tool({"schedule", dir.string(), "--solver", "prism", "--minimize", "E_energy", "--subject-to",
+                  "P_targ>=0.99", "-o", csv.string()}),
+            0)
+      << output_;
+  const Schedule s = read_schedule_csv(csv.string());
+  EXPECT_EQ(s.module_names(), (std::vector<std::string>{"gnss", "lidar"}));
+  EXPECT_GE(evaluate_schedule(mdp, s).p_targ, 0.99 - 1e-6) << output_;
 }
 
 }  // namespace
