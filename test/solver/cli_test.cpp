@@ -1,6 +1,7 @@
 // `tradeoff pareto` and `tradeoff schedule` end to end on the tiny PRISM model, written as an
 // mdp.json (general MDP): the files exist, pareto.csv has the known vertices, schedule.csv of
-// a query evaluates back to the query's optimum, bad options give exit code 2.
+// a query evaluates back to the query's optimum, bad options give exit code 2; an MDP with two
+// localization modules through pareto, schedule (--vertex, --mix, --subject-to, --sigma) and export.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -16,6 +17,7 @@
 
 #include "abstraction/mdp_json.h"
 #include "solver/random_mdp.h"
+#include "solver/reference_schedules.h"
 #include "solver/schedule.h"
 #include "test_mdps.h"
 
@@ -200,6 +202,66 @@ TEST(SolverCli, RobustFailureSaysHowMuchItMissesAndHowManyParticlesMightPass) {
       << out;
   EXPECT_NE(out.find("no particle count makes it pass; relax the constraints instead"), std::string::npos) << out;
   EXPECT_EQ(out.find("estimated particles"), std::string::npos) << out;
+  fs::remove_all(dir);
+  fs::remove(scratch("solver_cli_test.log"));
+}
+
+// Two modules (gnss, lidar) through the CLI: the table names every module's sigma_on, the
+// schedules written for a vertex, a mixture, a query and sigma_on:lidar are two-module
+// schedule.csv files that evaluate (in this process, on the MDP) to what the front and the
+// reference schedule give, the path view names the modules, and export names their actions.
+TEST(SolverCli, TwoModuleMdpThroughParetoScheduleAndExport) {
+  const fs::path dir = scratch("solver_cli_modules");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const TriangularMdp mdp = random_triangular_mdp(two_module_options(6, 7, 400));
+  write_mdp_json(mdp, (dir / "mdp.json").string());
+  std::string out;
+  ASSERT_EQ(run("pareto " + dir.string(), &out), 0) << out;
+  EXPECT_NE(out.find("sigma_on:gnss "), std::string::npos) << out;
+  EXPECT_NE(out.find("sigma_on:lidar "), std::string::npos) << out;
+  EXPECT_NE(out.find("relative to sigma_on:gnss"), std::string::npos) << out;
+  const auto rows = pareto_rows(dir / "pareto.csv");
+  ASSERT_GE(rows.size(), 3u);
+  EXPECT_NE(read(dir / "pareto.json").find("\"sigma_on_by_module\""), std::string::npos);
+
+  auto values_of = [&](const std::string& file) { return evaluate_schedule(mdp, read_schedule_csv((dir / file).string())); };
+  ASSERT_EQ(run("schedule " + dir.string() + " --vertex 2 -o " + (dir / "v2.csv").string(), &out), 0) << out;
+  EXPECT_EQ(read(dir / "v2.csv").rfind("i,j,m,on:gnss,on:lidar,off,sbo:gnss,sbo:lidar,end\n0,0,-,", 0), 0u);
+  EXPECT_NE(out.find("gnss: on during laws:"), std::string::npos) << out;
+  EXPECT_NE(out.find("lidar: on during laws:"), std::string::npos) << out;
+  const ObjectiveValues v2 = values_of("v2.csv");
+  EXPECT_NEAR(v2.p_targ, rows[1][0], 1e-9);
+  EXPECT_NEAR(v2.energy_j, rows[1][2], 1e-9 * rows[1][2]);
+
+  ASSERT_EQ(run("schedule " + dir.string() + " --mix 1:0.25,3:0.75 -o " + (dir / "mix.csv").string(), &out), 0) << out;
+  const ObjectiveValues mix = values_of("mix.csv");
+  EXPECT_NEAR(mix.p_coll, 0.25 * rows[0][1] + 0.75 * rows[2][1], 1e-9);
+  EXPECT_NEAR(mix.energy_j, 0.25 * rows[0][2] + 0.75 * rows[2][2], 1e-9 * rows[0][2]);
+
+  const double bound = 0.5 * (rows.front()[0] + rows.back()[0]);
+  ASSERT_EQ(run("schedule " + dir.string() + " --minimize E_energy --subject-to \"P_targ>=" + std::to_string(bound) +
+                    "\" -o " + (dir / "lp.csv").string(),
+                &out),
+            0)
+      << out;
+  EXPECT_GE(values_of("lp.csv").p_targ, bound - 1e-9);
+
+  ASSERT_EQ(run("schedule " + dir.string() + " --sigma on:lidar -o " + (dir / "lidar.csv").string(), &out), 0) << out;
+  EXPECT_NE(out.find("schedule: sigma_on:lidar"), std::string::npos) << out;
+  EXPECT_NE(out.find("switch lidar on before waypoint 1"), std::string::npos) << out;
+  const ObjectiveValues lidar = test::evaluate_choices(mdp, sigma_on_choices(mdp, 1));
+  EXPECT_NEAR(values_of("lidar.csv").energy_j, lidar.energy_j, 1e-9 * lidar.energy_j);
+  EXPECT_EQ(run("schedule " + dir.string() + " --sigma on:uwb", &out), 2);
+  EXPECT_NE(out.find("on:gnss, on:lidar"), std::string::npos) << out;
+
+  const fs::path ex = dir / "export";
+  ASSERT_EQ(run("export " + dir.string() + " -o " + ex.string(), &out), 0) << out;
+  EXPECT_NE(read(ex / "model.prism").find("[on_lidar] s=0 "), std::string::npos);
+  EXPECT_NE(read(ex / "model.prism").find("label \"by_lidar\" = lastmod=1;"), std::string::npos);
+  EXPECT_NE(read(ex / "model.tra").find(" on_gnss\n"), std::string::npos);
+  EXPECT_NE(read(ex / "model-sched.prism").find("//   3: sigma_on:lidar"), std::string::npos);
+  EXPECT_NE(read(ex / "model.dot").find("on:lidar "), std::string::npos);
   fs::remove_all(dir);
   fs::remove(scratch("solver_cli_test.log"));
 }
