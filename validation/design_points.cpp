@@ -11,6 +11,7 @@
 #include "solver/off_path.h"
 #include "solver/query.h"
 #include "solver/reference_schedules.h"
+#include "solver/single_module.h"
 
 namespace tradeoff {
 namespace {
@@ -86,6 +87,34 @@ DesignAnalysis compute_design_points(const TriangularMdp& mdp, const std::vector
     q.closest_not_dominated_in = objectives;
     a.points.push_back(from_query(mdp, imdp, "tradeoff", q,
                                   fmt::format("minimum E_energy with P_targ >= {}", options.tradeoff_min_p_targ)));
+  }
+  // With several modules: every other module's sigma_on, and for every module the trade-off
+  // point with that module alone, the answer the joint schedule is measured against.
+  const std::vector<std::string>& names = mdp.module_names();
+  for (std::size_t m = 0; m < a.report.more_sigma_on.size(); ++m)
+    a.points.push_back(from_policy(mdp, imdp, "sigma_on_" + names[m + 1],
+                                   fmt::format("{} on at every waypoint (`on:{}` at every s_i^i)", names[m + 1], names[m + 1]),
+                                   Policy::deterministic(mdp, a.report.more_sigma_on[m].choice)));
+  for (int m = 0; m < mdp.modules() && mdp.modules() > 1; ++m) {
+    const std::string& name = names[static_cast<std::size_t>(m)];
+    const TriangularMdp alone = restricted_to_module(mdp, m);
+    Query q;
+    q.optimize = Objective::e_energy;
+    q.constraints = {{Objective::p_targ, Relation::at_least, options.tradeoff_min_p_targ}};
+    q.closest_not_dominated_in = objectives;
+    const QueryResult r = solve_query(alone, q);
+    const bool optimal = r.status == QueryStatus::optimal;
+    // Made on the restricted MDP, written as a schedule of the whole one.
+    const Schedule schedule =
+        schedule_from_policy(alone, with_canonical_off_path(alone, optimal ? r.policy : r.closest_policy));
+    std::string what = fmt::format("minimum E_energy with P_targ >= {} using {} only", options.tradeoff_min_p_targ, name);
+    if (!optimal)
+      what += fmt::format(" — infeasible; the closest achievable point with {} alone (every constraint relaxed by "
+                          "{:.4g} of its range)",
+                          name, r.relaxation);
+    DesignPoint p = from_policy(mdp, imdp, "tradeoff_" + name, what, policy_from_schedule(mdp, schedule));
+    p.feasible = optimal;
+    a.points.push_back(std::move(p));
   }
   // Say where a chosen point coincides with an earlier one (the runs are still independent).
   for (std::size_t k = 2; k < a.points.size(); ++k)

@@ -1,7 +1,9 @@
 // The schedules `tradeoff run` validates and reports, chosen on the solver's front: sigma_on,
 // sigma_off, the cheapest point at least as good as sigma_on in P_targ and P_coll ("matched"),
-// and one trade-off point (minimum energy with P_targ >= 0.97, or the closest feasible). Every
-// call into the solver that `run` makes goes through compute_design_points.
+// and one trade-off point (minimum energy with P_targ >= 0.97, or the closest feasible); with
+// several modules also every other module's sigma_on ("sigma_on_NAME") and the trade-off point
+// with each module alone ("tradeoff_NAME"). Every call into the solver that `run` makes goes
+// through compute_design_points.
 #pragma once
 
 #include <optional>

@@ -9,6 +9,8 @@
 #include <array>
 
 #include "solver/pareto_front.h"
+#include "solver/policy.h"
+#include "solver/schedule.h"
 #include "solver/query.h"
 #include "solver/random_mdp.h"
 
@@ -105,6 +107,72 @@ TEST(DesignPoints, InfeasibleTradeoffFallsBackToAPointNoScheduleDominates) {
     const QueryResult safer = solve_query(mdp, q);
     ASSERT_EQ(safer.status, QueryStatus::optimal);
     EXPECT_GE(safer.lp_value, t.values.p_coll - 1e-7);
+  }
+}
+
+}  // namespace
+}  // namespace tradeoff
+
+namespace tradeoff {
+namespace {
+
+// The probability of reaching each state under a policy (a forward pass in state order).
+std::vector<double> reach_probabilities(const TriangularMdp& mdp, const Policy& policy) {
+  std::vector<double> p(mdp.state_count(), 0.0);
+  p[mdp.initial()] = 1.0;
+  for (StateId s = 0; s < mdp.state_count(); ++s) {
+    if (p[s] == 0.0 || mdp.state(s).kind != StateKind::decision) continue;
+    for (std::size_t k = 0; k < mdp.state(s).choices.size(); ++k)
+      for (const Transition& t : mdp.state(s).choices[k].transitions)
+        p[t.target] += p[s] * policy.probability(s, k) * t.probability;
+  }
+  return p;
+}
+
+// With several modules `run` also validates every module's sigma_on and, per module, the
+// trade-off point with that module alone: it switches on no other module on its path, and the
+// joint trade-off point, which may use all of them, costs no more than any of them where both
+// meet the floor.
+TEST(DesignPoints, EveryModuleAloneIsAPointOfItsOwn) {
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    const TriangularMdp mdp = random_triangular_mdp(two_module_options(6, seed, 2000));
+    // A floor between sigma_off's P_targ and the best sigma_on's, so that meeting it takes a module.
+    DesignOptions o;
+    const DesignAnalysis first = compute_design_points(mdp, kThree, o);
+    double best_on = first.report.sigma_on->values.p_targ;
+    for (const ReferencePoint& r : first.report.more_sigma_on) best_on = std::max(best_on, r.values.p_targ);
+    o.tradeoff_min_p_targ = 0.5 * (first.report.sigma_off->values.p_targ + best_on);
+    const DesignAnalysis a = compute_design_points(mdp, kThree, o);
+    std::vector<std::string> names;
+    for (const DesignPoint& p : a.points) names.push_back(p.name);
+    const std::string b = mdp.module_names()[1];
+    ASSERT_EQ(names.size(), 7u);
+    EXPECT_EQ(names[4], "sigma_on_" + b);
+    EXPECT_EQ(names[5], "tradeoff_" + mdp.module_names()[0]);
+    EXPECT_EQ(names[6], "tradeoff_" + b);
+    const DesignPoint& joint = a.points[3];
+    for (int m = 0; m < 2; ++m) {
+      const DesignPoint& alone = a.points[5 + static_cast<std::size_t>(m)];
+      const Policy policy = policy_from_schedule(mdp, alone.schedule);
+      const std::vector<double> reach = reach_probabilities(mdp, policy);
+      std::size_t own = 0;
+      for (StateId s = 0; s < mdp.state_count(); ++s) {
+        if (reach[s] <= 0.0 || mdp.state(s).kind != StateKind::decision) continue;
+        for (std::size_t k = 0; k < mdp.state(s).choices.size(); ++k) {
+          const Choice& c = mdp.state(s).choices[k];
+          if (policy.probability(s, k) <= 0.0 || (c.action != Action::on && c.action != Action::sbo)) continue;
+          EXPECT_EQ(c.module, m) << "seed " << seed << ": " << alone.name << " takes " << mdp.action_label(c)
+                                 << " at " << mdp.state_label(s);
+          ++own;
+        }
+      }
+      EXPECT_GT(own, 0u) << alone.name;
+      if (alone.feasible && joint.feasible) {
+        EXPECT_LE(joint.values.energy_j, alone.values.energy_j * (1 + 1e-9) + 1e-9);
+      }
+      // Evaluated on the whole MDP as written: the values the restricted LP promised.
+      EXPECT_NEAR(evaluate_policy(mdp, policy).energy_j, alone.values.energy_j, 1e-6 * alone.values.energy_j);
+    }
   }
 }
 
