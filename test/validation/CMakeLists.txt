@@ -9,3 +9,4 @@ add_test(NAME fidelity_script
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fidelity_script_test.sh $<TARGET_FILE:tradeoff> ${PROJECT_SOURCE_DIR})
 set_tests_properties(fidelity_script PROPERTIES TIMEOUT 300)
 tradeoff_test(modules_closed_loop_test modules_closed_loop_test.cpp tradeoff_validation)
+tradeoff_test(delivery_rover_test delivery_rover_test.cpp tradeoff_validation)
