@@ -87,22 +87,6 @@ void kernel_partial(benchmark::State& state, const std::string& scenario, bool t
   kernel_law(state, scenario, true, "auto", triggered, true);
 }
 
-void build(benchmark::State& state, const std::string& scenario) {
-  if (!std::filesystem::exists(scenario_path(scenario))) {
-    state.SkipWithError("scenario not shipped");
-    return;
-  }
-  const Scenario sc = load_scenario(scenario_path(scenario));
-  BuildOptions o;
-  o.particles = static_cast<std::uint64_t>(state.range(0));
-  o.threads = 2;
-  o.show_progress = false;
-  BuildStats stats;
-  for (auto _ : state) benchmark::DoNotOptimize(build_mdp(sc, o, &stats));
-  state.counters["particle_steps_per_s"] = stats.particle_steps_per_s();
-  state.counters["build_s"] = stats.build_time_s;
-}
-
 // The MDP build of a several-module scenario against the same scenario with only module `keep`
 // (-1: all of them): what scheduling the modules jointly costs over scheduling one.
 void build_modules(benchmark::State& state, const std::string& scenario, int keep) {
@@ -121,6 +105,8 @@ void build_modules(benchmark::State& state, const std::string& scenario, int kee
   state.counters["particle_steps_per_s"] = stats.particle_steps_per_s();
   state.counters["build_s"] = stats.build_time_s;
 }
+
+void build(benchmark::State& state, const std::string& scenario) { build_modules(state, scenario, -1); }
 
 #define TRADEOFF_KERNEL_BENCH(isa)                                                                       \
   BENCHMARK_CAPTURE(kernel, unicycle_per_particle/isa, std::string("tiny"), true, std::string(#isa))        \

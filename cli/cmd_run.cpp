@@ -1,6 +1,7 @@
 // `tradeoff run SCENARIO -o OUT`: the main job. Abstracts the scenario, exports every model
 // format, computes the exact Pareto front, builds the schedules sigma_on, sigma_off, "matched"
 // (cheapest at least as good as sigma_on) and "tradeoff" (minimum energy with P_targ >= 0.97),
+// with several localization modules also each module's sigma_on and trade-off point alone,
 // validates each in closed loop, and writes OUT/report.md, CSV/JSON of everything and the
 // figures (docs/outputs.md lists every file). Summary on stdout, progress on stderr.
 #include <chrono>

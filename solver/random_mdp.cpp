@@ -35,6 +35,15 @@ Choice two_way(Action a, StateId next, StateId coll, double p_coll, std::uint64_
   return c;
 }
 
+// The last decision point's `end`: targ with the fraction p_targ of the particles, else free.
+Choice end_choice(const TriangularMdp& mdp, double p_targ, std::uint64_t big_n) {
+  const auto k = static_cast<std::uint64_t>(std::llround(p_targ * big_n));
+  Choice c{Action::end, {}, 0.0, 0.0, 0.0};
+  if (k > 0) c.transitions.push_back({mdp.targ(), k, k / static_cast<double>(big_n)});
+  if (k < big_n) c.transitions.push_back({mdp.free(), big_n - k, (big_n - k) / static_cast<double>(big_n)});
+  return c;
+}
+
 // random_triangular_mdp with two or more modules: the same draws per law, then for every module
 // its own on-law risk and duration, and its own boot.
 TriangularMdp random_modular_mdp(const RandomTriangularOptions& o) {
@@ -74,13 +83,8 @@ TriangularMdp random_modular_mdp(const RandomTriangularOptions& o) {
         MdpState& s = mdp.state(mdp.decision_state(i, j, m));
         s.reached = big_n;
         if (i == n) {
-          const double p_targ =
-              std::clamp((1.0 - 0.015 * (n - j)) * targ_draw[static_cast<std::size_t>(j)], 0.0, 1.0);
-          const auto k = static_cast<std::uint64_t>(std::llround(p_targ * big_n));
-          Choice c{Action::end, {}, 0.0, 0.0, 0.0};
-          if (k > 0) c.transitions.push_back({mdp.targ(), k, k / static_cast<double>(big_n)});
-          if (k < big_n) c.transitions.push_back({mdp.free(), big_n - k, (big_n - k) / static_cast<double>(big_n)});
-          s.choices.push_back(std::move(c));
+          s.choices.push_back(end_choice(
+              mdp, std::clamp((1.0 - 0.015 * (n - j)) * targ_draw[static_cast<std::size_t>(j)], 0.0, 1.0), big_n));
           continue;
         }
         const int k = i + 1;
@@ -142,12 +146,7 @@ TriangularMdp random_triangular_mdp(const RandomTriangularOptions& o) {
       MdpState& s = mdp.state(mdp.decision_state(i, j));
       s.reached = big_n;
       if (i == n) {
-        const double p_targ = std::clamp((1.0 - 0.015 * (n - j)) * u(0.97, 1.0), 0.0, 1.0);
-        const auto k = static_cast<std::uint64_t>(std::llround(p_targ * big_n));
-        Choice c{Action::end, {}, 0.0, 0.0, 0.0};
-        if (k > 0) c.transitions.push_back({mdp.targ(), k, k / static_cast<double>(big_n)});
-        if (k < big_n) c.transitions.push_back({mdp.free(), big_n - k, (big_n - k) / static_cast<double>(big_n)});
-        s.choices.push_back(std::move(c));
+        s.choices.push_back(end_choice(mdp, std::clamp((1.0 - 0.015 * (n - j)) * u(0.97, 1.0), 0.0, 1.0), big_n));
         continue;
       }
       const int k = i + 1;

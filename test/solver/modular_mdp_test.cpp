@@ -18,27 +18,7 @@
 namespace tradeoff {
 namespace {
 
-RandomTriangularOptions two_modules(int waypoints, std::uint64_t seed) {
-  RandomTriangularOptions o;
-  o.waypoints = waypoints;
-  o.particles = 40;
-  o.seed = seed;
-  RandomModule gnss;
-  gnss.name = "gnss";
-  gnss.boot_time_s = 2.0;
-  gnss.boot_energy_j = 10.0;
-  gnss.on_power_w = 2.0;
-  gnss.risk_factor = 0.8;
-  gnss.on_time_factor = 0.6;
-  RandomModule lidar;
-  lidar.name = "lidar";
-  lidar.boot_time_s = 7.0;
-  lidar.boot_energy_j = 60.0;
-  lidar.on_power_w = 12.0;
-  lidar.risk_factor = 0.1;
-  o.modules = {gnss, lidar};
-  return o;
-}
+RandomTriangularOptions two_modules(int waypoints, std::uint64_t seed) { return two_module_options(waypoints, seed, 40); }
 
 // The probability of reaching each state under a deterministic schedule.
 std::vector<double> reach_probabilities(const TriangularMdp& mdp, const std::vector<std::uint8_t>& choice) {
