@@ -234,6 +234,38 @@ TEST(LocalizationModules, TwoCopiesOfTheModuleBuildTheOneModuleMdpStateForState)
   }
 }
 
+// A module worse in every respect (more power, a worse sigma, the same rate and boot) is in the
+// support of no Pareto vertex: no vertex switches it on where it goes.
+TEST(LocalizationModules, AModuleWorseInEveryRespectIsInTheSupportOfNoVertex) {
+  const Scenario sc = load_scenario_text(
+      with_modules("{odometry: {sigma: 0.2, rate_hz: 16}, good: {sigma: 0.03, rate_hz: 16}, worse: {sigma: 0.045,"
+                   " rate_hz: 16}}",
+                   "[{name: worse, sensors: [worse], boot_time_s: 5.0, boot_energy_j: 40.0, on_power_w: 10.0},"
+                   " {name: good, sensors: [good], boot_time_s: 5.0, boot_energy_j: 40.0, on_power_w: 8.0}]",
+                   {{"waypoints", "[[2.0, 1.6], [3.0, 2.4], [4.0, 3.0], [5.0, 3.6], [6.1, 4.5]]"},
+                    {"target", "[[5.75, 4.15], [6.45, 4.15], [6.45, 4.85], [5.75, 4.85]]"},
+                    {"abstraction", "{particles: 2000, seed: 1, belief: on-chain}"}}),
+      "s.yaml");
+  const TriangularMdp mdp = build_mdp(sc, quiet(2));
+  const ParetoFront f = compute_pareto_front(
+      mdp, {Objective::p_targ, Objective::p_coll, Objective::e_energy, Objective::e_duration});
+  ASSERT_GE(f.vertices.size(), 3u);
+  std::size_t good = 0;
+  for (const ParetoVertex& v : f.vertices) {
+    std::vector<double> reach(mdp.state_count(), 0.0);
+    reach[mdp.initial()] = 1.0;
+    for (StateId s = 0; s < mdp.state_count(); ++s) {
+      if (reach[s] <= 0.0 || mdp.state(s).kind != StateKind::decision) continue;
+      const Choice& c = mdp.state(s).choices[v.choice[s]];
+      for (const Transition& t : c.transitions) reach[t.target] += reach[s] * t.probability;
+      if (c.action != Action::on && c.action != Action::sbo) continue;
+      EXPECT_EQ(c.module, 1) << "a vertex takes " << mdp.action_label(c) << " at " << mdp.state_label(s);
+      ++good;
+    }
+  }
+  EXPECT_GT(good, 0u);
+}
+
 TEST(LocalizationModules, MdpIsTheSameForAnyThreadCount) {
   const Scenario sc = load_scenario_text(
       with_modules("{odometry: {sigma: 0.2, rate_hz: 16}, gnss: {sigma: 0.3, rate_hz: 8}, lidar: {sigma: 0.02, "
