@@ -18,6 +18,7 @@
 #include "common/input_error.h"
 #include "solver/pareto_front.h"
 #include "solver/random_mdp.h"
+#include "solver/single_module.h"
 
 namespace tradeoff {
 namespace {
@@ -66,6 +67,25 @@ TEST(CompareDesigns, ADesignAgainstItselfIsEqualAndItsFrontsDominateEachOther) {
   EXPECT_EQ(c.rows[0].verdict, "equal");
   EXPECT_EQ(c.a_dominated_by_b, c.a_vertices);
   EXPECT_EQ(c.b_dominated_by_a, c.b_vertices);
+}
+
+// A design with two modules against the same design that may switch on only one of them: every
+// schedule of the second is one of the first, so the first's front reaches all of its vertices.
+TEST(CompareDesigns, BothModulesReachEverythingOneModuleAlone) {
+  RandomTriangularOptions o = two_module_options(6, 4, 2000);
+  const TriangularMdp both = random_triangular_mdp(o);
+  for (int m = 0; m < 2; ++m) {
+    const TriangularMdp alone = restricted_to_module(both, m);
+    const FrontFile fa = front_of(both, "both"), fb = front_of(alone, "alone");
+    double longest = 0;
+    for (const ObjectiveValues& v : fa.vertices) longest = std::max(longest, v.duration_s);
+    for (const ObjectiveValues& v : fb.vertices) longest = std::max(longest, v.duration_s);
+    const Comparison c = compare_designs(both, fa, alone, fb, {{longest + 1.0, false}});
+    EXPECT_EQ(c.b_dominated_by_a, c.b_vertices) << "module " << m;
+    // The row's energy is at each design's own best P_targ, so only the bests are ordered.
+    EXPECT_GE(c.rows[0].a.p_targ_max, c.rows[0].b.p_targ_max - 1e-9);
+    EXPECT_LE(c.rows[0].a.p_coll_min, c.rows[0].b.p_coll_min + 1e-9);
+  }
 }
 
 TEST(CompareDesigns, HigherEnergyEverywhereIsDominated) {
