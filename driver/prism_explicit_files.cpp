@@ -34,12 +34,18 @@ std::uint64_t to_index(const std::string& word, const std::string& file, int lin
   return value;
 }
 
-double to_probability(const std::string& word, const std::string& file, int line) {
+// An adversary line's number: PRISM's LP export writes the choice probability times the
+// transition probability, and at some states the unnormalized occupation measure instead (seen on
+// a two-module delivery-rover model: 35023.9 and 671.066 for a choice whose transitions are 0.9812
+// and 0.0188). action_distributions normalizes per state, so any finite weight >= 0 is read.
+double to_weight(const std::string& word, const std::string& file, int line) {
   double value = 0.0;
   auto [ptr, ec] = std::from_chars(word.data(), word.data() + word.size(), value);
-  if (ec != std::errc() || ptr != word.data() + word.size() || !(value >= 0.0 && value <= 1.0)) {
+  if (ec != std::errc() || ptr != word.data() + word.size() || !(value >= 0.0) || !std::isfinite(value)) {
     throw InputError(file, line, "probability",
-                     fmt::format("expected a probability in [0, 1], found '{}'", word));
+                     fmt::format("expected a finite weight >= 0 (a probability, or PRISM's choice probability x "
+                                 "transition probability), found '{}'",
+                                 word));
   }
   return value;
 }
@@ -102,7 +108,7 @@ AdversaryFile parse_adversary(const std::string& text, const std::string& file) 
     AdversaryTransition t;
     t.source = to_index(words[0], file, number, "source");
     t.target = to_index(words[1], file, number, "target");
-    t.probability = to_probability(words[2], file, number);
+    t.probability = to_weight(words[2], file, number);
     if (words.size() == 4) t.action = words[3];
     t.line = number;
     if (t.source >= adv.state_count || t.target >= adv.state_count) {

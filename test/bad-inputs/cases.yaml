@@ -469,7 +469,7 @@
 - name: prism-adversary-bad-probability
   parser: adversary
   file: adv.tra
-  stderr: [adv.tra, ':2:', field 'probability', 'expected a probability in [0, 1]']
+  stderr: [adv.tra, ':2:', field 'probability', 'expected a finite weight >= 0']
 - name: prism-adversary-short-row
   parser: adversary
   file: adv.tra

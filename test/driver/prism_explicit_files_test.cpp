@@ -44,6 +44,17 @@ TEST(PrismAdversary, ActionDistributionsNormalizePerState) {
   EXPECT_DOUBLE_EQ(dist[3]["stop"], 1.0);
 }
 
+// PRISM's LP export sometimes writes a state's unnormalized occupation measure (weights far above
+// 1) instead of probabilities: read as weights, normalized per state.
+TEST(PrismAdversary, UnnormalizedWeightsOfAStateAreItsDistribution) {
+  const AdversaryFile adv = parse_adversary("3 ?\n0 1 35023.9 off\n0 2 671.066 off\n1 2 0.25 on\n1 2 0.75 off\n", "f");
+  auto dist = action_distributions(adv, "f");
+  EXPECT_DOUBLE_EQ(dist[0]["off"], 1.0);
+  EXPECT_DOUBLE_EQ(dist[1]["on"], 0.25);
+  EXPECT_DOUBLE_EQ(dist[1]["off"], 0.75);
+  EXPECT_NEAR(adv.transitions[0].probability / (35023.9 + 671.066), 0.98120, 1e-5);
+}
+
 TEST(PrismAdversary, ValueIterationExportHasNoActions) {
   auto path = prism_fixture("adv_p5_vi.tra");
   AdversaryFile adv = read_adversary(path);
@@ -68,7 +79,9 @@ TEST(PrismAdversary, ProductStatesOfProbabilityObjectives) {
 TEST(PrismAdversary, MalformedFilesNameTheLine) {
   EXPECT_THROW(parse_adversary("", "f"), InputError);
   EXPECT_THROW(parse_adversary("7\n", "f"), InputError);
-  EXPECT_THROW(parse_adversary("2 ?\n0 1 1.5 a\n", "f"), InputError);
+  EXPECT_THROW(parse_adversary("2 ?\n0 1 -0.5 a\n", "f"), InputError);
+  EXPECT_THROW(parse_adversary("2 ?\n0 1 nan a\n", "f"), InputError);
+  EXPECT_THROW(parse_adversary("2 ?\n0 1 inf a\n", "f"), InputError);
   EXPECT_THROW(parse_adversary("2 ?\n0 1 -0.1 a\n", "f"), InputError);
   EXPECT_THROW(parse_adversary("2 ?\n0 x 0.5 a\n", "f"), InputError);
   EXPECT_THROW(parse_adversary("2 ?\n0 1\n", "f"), InputError);
