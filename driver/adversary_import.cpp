@@ -128,7 +128,14 @@ void check_adversary_against_mdp(const TriangularMdp& mdp, const AdversaryFile& 
                                  hint));
     }
   }
+  // A state that takes one action is deterministic there whatever its lines' sum: PRISM's LP
+  // export wrote one such state's unnormalized occupation measure (lines of 35023.9 and 671.066 for
+  // a choice of 0.9812 and 0.0188, on the delivery rover), and the lines' ratios are checked above.
+  // A state that mixes actions must sum to 1: its weights are the mixture.
+  std::map<std::uint64_t, int> actions_of;
+  for (const auto& [key, w] : weight) ++actions_of[key.first];
   for (const auto& [index, total] : state_total) {
+    if (actions_of[index] == 1) continue;
     if (std::abs(total.first - 1.0) > kAdversaryWeightSumTolerance) {
       throw InputError(adversary_path, total.second, "probability",
                        fmt::format("the lines of PRISM state {} sum to {:.9g}, not 1 (each line is the "

@@ -126,6 +126,16 @@ TEST_F(AdversaryImport, WeightsThatDoNotSumToOneAreRefused) {
   EXPECT_THAT(e.what(), HasSubstr("sum to 0.9"));
 }
 
+// A state of one action whose lines are its transitions scaled (PRISM's LP export wrote an
+// unnormalized occupation measure so) is that action: s_1^0 under off, 0.9915 and 0.0085, x 4000.
+TEST_F(AdversaryImport, OneActionsScaledLinesAreThatAction) {
+  const std::string path = edited("1 3 0.9915 off\n1 21 0.0085 off", "1 3 3966 off\n1 21 34 off");
+  const ImportedAdversary a = import_adversary(mdp_, path, sta_path_);
+  const StateId s = mdp_.decision_state(1, 0);
+  for (std::size_t k = 0; k < mdp_.state(s).choices.size(); ++k)
+    EXPECT_EQ(a.strategy.policy.probability(s, k), mdp_.state(s).choices[k].action == Action::off ? 1.0 : 0.0);
+}
+
 TEST_F(AdversaryImport, ATransitionOfTheWrongProbabilityIsRefused) {
   // s_1^0 under off: 0.9915 to s_2^0 and 0.0085 to coll; moving weight between them keeps the sum.
   const std::string path = edited("1 3 0.9915 off\n1 21 0.0085 off", "1 3 0.9815 off\n1 21 0.0185 off");
