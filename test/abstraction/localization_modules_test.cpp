@@ -15,7 +15,9 @@
 #include "abstraction/simulation_setup.h"
 #include "common/input_error.h"
 #include "scenario_fixtures.h"
+#include "solver/off_path.h"
 #include "solver/pareto_front.h"
+#include "solver/policy.h"
 
 namespace tradeoff {
 namespace {
@@ -252,12 +254,10 @@ TEST(LocalizationModules, AModuleWorseInEveryRespectIsInTheSupportOfNoVertex) {
   ASSERT_GE(f.vertices.size(), 3u);
   std::size_t good = 0;
   for (const ParetoVertex& v : f.vertices) {
-    std::vector<double> reach(mdp.state_count(), 0.0);
-    reach[mdp.initial()] = 1.0;
+    const std::vector<bool> reached = states_reached(mdp, Policy::deterministic(mdp, v.choice));
     for (StateId s = 0; s < mdp.state_count(); ++s) {
-      if (reach[s] <= 0.0 || mdp.state(s).kind != StateKind::decision) continue;
+      if (!reached[s] || mdp.state(s).kind != StateKind::decision) continue;
       const Choice& c = mdp.state(s).choices[v.choice[s]];
-      for (const Transition& t : c.transitions) reach[t.target] += reach[s] * t.probability;
       if (c.action != Action::on && c.action != Action::sbo) continue;
       EXPECT_EQ(c.module, 1) << "a vertex takes " << mdp.action_label(c) << " at " << mdp.state_label(s);
       ++good;

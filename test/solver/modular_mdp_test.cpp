@@ -11,6 +11,7 @@
 #include "abstraction/mdp_json.h"
 #include "common/input_error.h"
 #include "solver/front_membership.h"
+#include "solver/off_path.h"
 #include "solver/pareto_front.h"
 #include "solver/random_mdp.h"
 #include "test_mdps.h"
@@ -19,17 +20,6 @@ namespace tradeoff {
 namespace {
 
 RandomTriangularOptions two_modules(int waypoints, std::uint64_t seed) { return two_module_options(waypoints, seed, 40); }
-
-// The probability of reaching each state under a deterministic schedule.
-std::vector<double> reach_probabilities(const TriangularMdp& mdp, const std::vector<std::uint8_t>& choice) {
-  std::vector<double> p(mdp.state_count(), 0.0);
-  p[mdp.initial()] = 1.0;
-  for (StateId s = 0; s < mdp.state_count(); ++s) {
-    if (p[s] == 0.0 || mdp.state(s).kind != StateKind::decision) continue;
-    for (const Transition& t : mdp.state(s).choices[choice[s]].transitions) p[t.target] += p[s] * t.probability;
-  }
-  return p;
-}
 
 TEST(ModularMdp, RandomOnesKeepTheStructureRulesAndSurviveMdpJson) {
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
@@ -171,9 +161,9 @@ TEST(ModularMdp, AModuleThatOnlyCostsMoreIsInTheSupportOfNoVertex) {
     ASSERT_GT(f.vertices.size(), 2u);
     std::size_t uses_good = 0;
     for (const ParetoVertex& v : f.vertices) {
-      const std::vector<double> reach = reach_probabilities(mdp, v.choice);
+      const std::vector<bool> reached = states_reached(mdp, Policy::deterministic(mdp, v.choice));
       for (StateId s = 0; s < mdp.state_count(); ++s) {
-        if (reach[s] <= 0.0 || mdp.state(s).kind != StateKind::decision) continue;
+        if (!reached[s] || mdp.state(s).kind != StateKind::decision) continue;
         const Choice& c = mdp.state(s).choices[v.choice[s]];
         if (c.action != Action::on && c.action != Action::sbo) continue;
         EXPECT_EQ(c.module, 1) << "seed " << seed << ": a vertex uses " << mdp.action_label(c) << " at "

@@ -7,6 +7,7 @@
 #include "abstraction/scenario_loader.h"
 #include "abstraction/simulation_setup.h"
 #include "solver/objective.h"
+#include "solver/off_path.h"
 #include "solver/policy.h"
 #include "solver/prediction_error.h"
 #include "solver/query.h"
@@ -36,16 +37,14 @@ TEST(DeliveryRover, ClosedLoopAgreesWithThePredictionsOfBothModulesAndTheirHandO
   ASSERT_EQ(r.status, QueryStatus::optimal);
   schedules.push_back({"joint", r.policy});
   {  // which modules the joint schedule switches on where it goes
-    std::vector<double> reach(mdp.state_count(), 0.0);
-    reach[mdp.initial()] = 1.0;
+    const std::vector<bool> reached = states_reached(mdp, r.policy);
     bool used[2] = {false, false};
     for (StateId s = 0; s < mdp.state_count(); ++s) {
-      if (reach[s] == 0.0 || mdp.state(s).kind != StateKind::decision) continue;
+      if (!reached[s] || mdp.state(s).kind != StateKind::decision) continue;
       for (std::size_t k = 0; k < mdp.state(s).choices.size(); ++k) {
         const Choice& c = mdp.state(s).choices[k];
-        const double p = r.policy.probability(s, k);
-        if (p > 0.01 && (c.action == Action::on || c.action == Action::sbo)) used[c.module] = true;
-        for (const Transition& t : c.transitions) reach[t.target] += reach[s] * p * t.probability;
+        if (r.policy.probability(s, k) > 0.01 && (c.action == Action::on || c.action == Action::sbo))
+          used[c.module] = true;
       }
     }
     EXPECT_TRUE(used[0] && used[1]) << "the joint schedule uses gnss " << used[0] << ", lidar " << used[1];

@@ -8,6 +8,7 @@
 
 #include <array>
 
+#include "solver/off_path.h"
 #include "solver/pareto_front.h"
 #include "solver/policy.h"
 #include "solver/schedule.h"
@@ -116,19 +117,6 @@ TEST(DesignPoints, InfeasibleTradeoffFallsBackToAPointNoScheduleDominates) {
 namespace tradeoff {
 namespace {
 
-// The probability of reaching each state under a policy (a forward pass in state order).
-std::vector<double> reach_probabilities(const TriangularMdp& mdp, const Policy& policy) {
-  std::vector<double> p(mdp.state_count(), 0.0);
-  p[mdp.initial()] = 1.0;
-  for (StateId s = 0; s < mdp.state_count(); ++s) {
-    if (p[s] == 0.0 || mdp.state(s).kind != StateKind::decision) continue;
-    for (std::size_t k = 0; k < mdp.state(s).choices.size(); ++k)
-      for (const Transition& t : mdp.state(s).choices[k].transitions)
-        p[t.target] += p[s] * policy.probability(s, k) * t.probability;
-  }
-  return p;
-}
-
 // With several modules `run` also validates every module's sigma_on and, per module, the
 // trade-off point with that module alone: it switches on no other module on its path, and the
 // joint trade-off point, which may use all of them, costs no more than any of them where both
@@ -154,10 +142,10 @@ TEST(DesignPoints, EveryModuleAloneIsAPointOfItsOwn) {
     for (int m = 0; m < 2; ++m) {
       const DesignPoint& alone = a.points[5 + static_cast<std::size_t>(m)];
       const Policy policy = policy_from_schedule(mdp, alone.schedule);
-      const std::vector<double> reach = reach_probabilities(mdp, policy);
+      const std::vector<bool> reached = states_reached(mdp, policy);
       std::size_t own = 0;
       for (StateId s = 0; s < mdp.state_count(); ++s) {
-        if (reach[s] <= 0.0 || mdp.state(s).kind != StateKind::decision) continue;
+        if (!reached[s] || mdp.state(s).kind != StateKind::decision) continue;
         for (std::size_t k = 0; k < mdp.state(s).choices.size(); ++k) {
           const Choice& c = mdp.state(s).choices[k];
           if (policy.probability(s, k) <= 0.0 || (c.action != Action::on && c.action != Action::sbo)) continue;
